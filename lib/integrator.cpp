@@ -1,5 +1,7 @@
 #include "integrator.hpp"
 
+#include "scene.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -10,6 +12,17 @@ namespace dustsph {
 
 Integrator::Integrator(std::unique_ptr<Solver> solver, const IntegratorParams& ip)
     : solver_(std::move(solver)), ip_(ip) {}
+
+IntegratorParams IntegratorParams::from(const Scene& scene) {
+  IntegratorParams ip;
+  ip.courant = scene.real("integrator.courant");
+  ip.force_factor = scene.real("integrator.force_factor");
+  ip.dt_min = scene.real("integrator.dt_min");
+  ip.dt_max = scene.real("integrator.dt_max");
+  for (double b : scene.reals("run.kinematic_bodies")) ip.kinematic_bodies.push_back(int(b));
+  ip.plastic_each_stage = scene.string("integrator.plastic_update") == "stage";
+  return ip;
+}
 
 double Integrator::choose_dt(const Particles& p, const Rates& k, double dt_limit) const {
   const double h = solver_->smoothing_length();
@@ -105,6 +118,9 @@ StepResult Integrator::step(Particles& p, double dt_limit) {
     p.density[a] += dt * k1_.drho[a];
     for (int c = 0; c < 6; ++c) p.stress[c][a] += dt * k1_.dS[c][a];
   }
+  // The per-stage alternative limits the predicted state as well; phi0 then
+  // holds the predictor's compaction, which the corrector cannot undo.
+  if (ip_.plastic_each_stage) solver_->commit(p);
   r.seconds_update += seconds_since(t0);
 
   stage(p, k2_, false, r);

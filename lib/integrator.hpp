@@ -3,7 +3,8 @@
 //   dt = min_a( C h / max(signal_a, |v_a - v_cm|) , F sqrt(h / |a_a|) ),
 //   dt <= dt_max,
 // chosen from the rates at the start of the step. The plastic state is
-// committed once per step on the end-of-step state (MODEL.md Sect. 2, choice).
+// committed once per step on the end-of-step state (MODEL.md Sect. 2, choice;
+// integrator.plastic_update = "stage" commits after the predictor too).
 // The particles are re-sorted by cell at the start of every step.
 #pragma once
 #include <array>
@@ -20,6 +21,8 @@ struct IntegratorParams {
   double courant = 0.3, force_factor = 0.3;
   double dt_min = 1e-9, dt_max = 1e-3;
   std::vector<int> kinematic_bodies;  // move at constant velocity, state frozen
+  bool plastic_each_stage = false;    // also commit the plastic state after the predictor
+  static IntegratorParams from(const Scene& scene);  // the integrator.* and run.kinematic_bodies keys
 };
 
 struct StepResult {

@@ -68,6 +68,8 @@ const std::vector<KeySpec>& Scene::keys() {
        "shear modulus mu of the elastic model"},
       {"material.plasticity", KeyType::Boolean, "true", "", 0, 0, false, false, "", "",
        "porous model: apply the plastic limits (Sect. 2 and the von Mises limiter of Sect. 3)"},
+      {"material.yield_limiter", KeyType::String, "\"paper\"", "", 0, 0, false, false, "paper|sqrt", "",
+       "von Mises limiter S <- f S: paper, f = Y^2/(3 J2) (MODEL.md Sect. 3); sqrt, f = Y/sqrt(3 J2) (radial return)"},
 
       {"clumps.sigma", KeyType::Real, "0.0", "", 0, 1, false, true, "", "1",
        "phi_sigma: width of the Gaussian of clump filling factors (0: homogeneous)"},
@@ -94,6 +96,8 @@ const std::vector<KeySpec>& Scene::keys() {
       {"integrator.dt_min", KeyType::Real, "1e-9", "", 0, inf, true, true, "", "s",
        "a step below this stops the run with a diagnosis"},
       {"integrator.dt_max", KeyType::Real, "1e-3", "", 0, inf, true, true, "", "s", "upper bound of the step"},
+      {"integrator.plastic_update", KeyType::String, "\"step\"", "", 0, 0, false, false, "step|stage", "",
+       "when phi0 and the limiter are committed: after each accepted step (MODEL.md Sect. 3), or after every stage"},
 
       {"run.kinematic_bodies", KeyType::RealList, "[]", "", 0, 1e9, false, false, "", "",
        "body indices whose particles move at their initial velocity with frozen state (pistons, walls)"},

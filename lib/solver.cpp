@@ -80,8 +80,10 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   }
   PorousParams pp = PorousParams::from(scene);
   bool plastic = scene.boolean("material.plasticity");
-  return with_viscosity(PorousLaw{PorousMaterial(pp), pp.rho_s, plastic}, sp,
-                        std::string("porous dust") + (plastic ? " (plastic)" : " (elastic branch only)"));
+  bool root = scene.string("material.yield_limiter") == "sqrt";
+  PorousLaw law{PorousMaterial(pp), pp.rho_s, plastic, root ? YieldLimiter::SquareRoot : YieldLimiter::Paper};
+  std::string what = plastic ? (root ? " (plastic, square-root limiter)" : " (plastic)") : " (elastic branch only)";
+  return with_viscosity(law, sp, "porous dust" + what);
 }
 
 }  // namespace dustsph

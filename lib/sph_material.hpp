@@ -16,11 +16,19 @@ struct ConstitutiveState {
   double long_speed;     // sqrt((K + 4 mu/3)/rho) [m/s], for the Courant limit
 };
 
+// The von Mises limiter S <- f S (MODEL.md Sect. 3). The paper's form,
+// f = Y^2/(3 J2), pulls a yielded state inside the yield surface; the
+// square-root form, f = Y/sqrt(3 J2), returns it onto the surface (the
+// usual radial return). The paper's form is the default; the other is a
+// measured alternative (docs/outcome.md).
+enum class YieldLimiter { Paper, SquareRoot };
+
 // The porosity model: p from Eq. 9 with the committed phi0 (MODEL.md Sect. 2).
 struct PorousLaw {
   PorousMaterial material;
   double rho_s;
   bool plastic;
+  YieldLimiter limiter = YieldLimiter::Paper;
   ConstitutiveState evaluate(double rho, double phi0) const {
     double phi = rho / rho_s;
     double k = material.bulk_modulus(phi);
@@ -28,7 +36,8 @@ struct PorousLaw {
     return {material.pressure(phi, phi0, plastic), mu, std::sqrt(k / rho), std::sqrt((k + 4.0 / 3.0 * mu) / rho)};
   }
   // End of step: phi0 reset (Sect. 2) and the von Mises limiter (Sect. 3),
-  // S <- f S, f = min(Y^2 / (3 J2), 1). Returns true when the particle yielded.
+  // S <- f S, f = min(Y^2 / (3 J2), 1) or its square root. Returns true when
+  // the particle yielded.
   bool commit(double rho, double& phi0, double* S) const {
     if (!plastic) return false;
     double phi = rho / rho_s;
@@ -39,6 +48,7 @@ struct PorousLaw {
     bool sheared = false;
     if (3.0 * j2 > y * y) {
       double f = y * y / (3.0 * j2);
+      if (limiter == YieldLimiter::SquareRoot) f = std::sqrt(f);
       for (int c = 0; c < 6; ++c) S[c] *= f;
       sheared = true;
     }

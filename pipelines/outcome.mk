@@ -6,8 +6,8 @@
 #   make -C pipelines outcome OUT_RES="quarter half" OUT_T_END=0.3
 # The committed report: quarter to 0.3 s, half to 0.14 s, plus
 #   OUT_RES=half OUT_V=12.5 OUT_VARIANTS=avclassical OUT_T_END=0.14
-# A variant of the viscosity (MODEL.md Sect. 4 choice) runs with
-#   OUT_VARIANTS="default avclassical"
+# Variants of MODEL.md's choices run with, e.g.,
+#   OUT_VARIANTS="default avclassical sqrtlimiter stageplastic support2h"
 # ==============================================================================
 
 OUT_DIR      := $(RUNS)/outcome
@@ -22,10 +22,19 @@ OUT_SNAPS     = $(shell $(PY) -c 'import sys; t,d=map(float,sys.argv[1:]); n=int
 res_set_full    := --set lattice.spacing=2.6e-3 --set sph.smoothing_length=9.75e-3
 res_set_half    := --set lattice.spacing=5.2e-3 --set sph.smoothing_length=19.5e-3
 res_set_quarter := --set lattice.spacing=10.4e-3 --set sph.smoothing_length=39e-3
-# Variants of the choices of MODEL.md.
+# Variants of the choices of MODEL.md (Sects. 3-4), measured in docs/outcome.md.
 var_set_default      :=
 var_set_avclassical := --set sph.alpha=0.5 --set sph.beta=0.5
 var_set_avweak      := --set sph.alpha=0.25 --set sph.beta=0.25
+var_set_sqrtlimiter := --set material.yield_limiter=sqrt
+var_set_stageplastic := --set integrator.plastic_update=stage
+# A cubic spline of support 2h with the paper's h is ours with h doubled
+# (7.5 dx, about 1,800 neighbours); the fof linking length follows it. `=`,
+# not `:=`: the recipe sets $(res) first.
+h2_full    := 19.5e-3
+h2_half    := 39e-3
+h2_quarter := 78e-3
+var_set_support2h     = --set sph.smoothing_length=$(h2_$(res))
 
 OUT_CSVS := $(foreach r,$(OUT_RES),$(foreach v,$(OUT_V),$(foreach x,$(OUT_VARIANTS),$(OUT_DIR)/$(r)_v$(v)_$(x)/outcome.csv)))
 

@@ -117,9 +117,7 @@ int main(int argc, char** argv) {
       t.warn("particle speeds above 30 m/s: the porosity model is calibrated for collisions below ~30 m/s "
              "(paper Sect. 2); results are outside its range");
 
-    IntegratorParams ip{scene.real("integrator.courant"), scene.real("integrator.force_factor"),
-                        scene.real("integrator.dt_min"), scene.real("integrator.dt_max"), {}};
-    for (double b : scene.reals("run.kinematic_bodies")) ip.kinematic_bodies.push_back(int(b));
+    IntegratorParams ip = IntegratorParams::from(scene);
     Integrator integrator(make_solver(scene, pf.lattice_spacing), ip);
     const std::string physics = integrator.solver().describe();
     t.info("physics: " + physics + "; " + std::to_string(pf.particles.size()) + " particles, h = " +

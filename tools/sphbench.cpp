@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
       c.policy = "clip";
       seed_clumps(p, c);
     }
-    IntegratorParams ip{scene.real("integrator.courant"), scene.real("integrator.force_factor"),
-                        scene.real("integrator.dt_min"), scene.real("integrator.dt_max"), {}};
+    IntegratorParams ip = IntegratorParams::from(scene);
     Integrator integrator(make_solver(scene, scene.real("lattice.spacing")), ip);
     std::printf("particles\t%zu\nthreads\t%d\nphysics\t%s\n", p.size(), omp_get_max_threads(),
                 integrator.solver().describe().c_str());

@@ -169,3 +169,28 @@ assert (n == 2).all(), n
 PY
   assert_success
 }
+
+@test "the plastic alternatives (square-root limiter, per-stage update) run and change the state" {
+  make_input
+  collide in.h5 -o paper.h5 --quiet
+  run collide in.h5 -o root.h5 --set material.yield_limiter=sqrt
+  assert_success
+  assert_output --partial "square-root limiter"
+  collide in.h5 -o stage.h5 --quiet --set integrator.plastic_update=stage
+  run $PY - <<'PY'
+import h5py, numpy as np
+def j2(path):
+    f = h5py.File(path)
+    assert f["log/n_yielded"][1:].max() > 0, path
+    s = f["particles/deviatoric_stress"][:]
+    assert np.isfinite(s).all(), path
+    return (0.5 * (s[:, 0]**2 + s[:, 3]**2 + s[:, 5]**2) + s[:, 1]**2 + s[:, 2]**2 + s[:, 4]**2).mean()
+paper, root, stage = j2("paper.h5"), j2("root.h5"), j2("stage.h5")
+print(paper, root, stage)
+# The paper's limiter pulls a yielded state inside the surface, the square
+# root returns it onto the surface: more shear stress survives.
+assert root > paper, (root, paper)
+assert stage != paper
+PY
+  assert_success
+}

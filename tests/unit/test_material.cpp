@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "material.hpp"
+#include "sph_material.hpp"
 
 using namespace dustsph;
 
@@ -95,4 +96,23 @@ TEST(Material, StagePressureIsClamped) {
   EXPECT_DOUBLE_EQ(m.pressure(0.40, 0.35, true), m.compressive_strength(0.40));
   EXPECT_DOUBLE_EQ(m.pressure(0.30, 0.35, true), m.tensile_strength(0.30));
   EXPECT_NEAR(m.pressure(0.40, 0.35, false), m.bulk_modulus(0.35) * (0.40 / 0.35 - 1), 1e-6);
+}
+
+// The von Mises limiter of MODEL.md Sect. 3 on a pure shear S_xy = s with
+// J2 = s^2 = 4 Y^2 / 3 at phi 0.35 (Y = 735.34 Pa): the paper's form scales S
+// by Y^2/(3 J2) = 1/4, leaving J2 = Y^2/12; the square-root form scales by 1/2,
+// leaving J2 = Y^2/3 (on the yield surface). Below the surface neither acts.
+TEST(Material, VonMisesLimiterForms) {
+  const double rho = 0.35 * 2000, y = 735.34;
+  for (YieldLimiter form : {YieldLimiter::Paper, YieldLimiter::SquareRoot}) {
+    PorousLaw law{PorousMaterial{PorousParams{}}, 2000, true, form};
+    double phi0 = 0.35, s = 2.0 * y / std::sqrt(3.0);
+    double S[6] = {0, s, 0, 0, 0, 0};  // xx, xy, xz, yy, yz, zz
+    EXPECT_TRUE(law.commit(rho, phi0, S));
+    double want = form == YieldLimiter::Paper ? 0.25 * s : 0.5 * s;
+    expect_rel(S[1], want, 1e-3);
+    double inside[6] = {0, 0.5 * y, 0, 0, 0, 0};
+    EXPECT_FALSE(law.commit(rho, phi0, inside));
+    EXPECT_EQ(inside[1], 0.5 * y);
+  }
 }
