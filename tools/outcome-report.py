@@ -13,6 +13,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 PAPER = {"10": (1.00, 17), "12.5": (0.54, 123)}  # m1/m_tot, N_pw (Table 2, phi_sigma = 0)
+VARIANTS = [
+    ("default", "MODEL.md's choices: support h, alpha = 1, beta = 2, the paper's limiter, plastic update once a step"),
+    ("avclassical", "alpha = beta = 0.5 (the classical alpha = 1, beta = 2 for a kernel of support 2h)"),
+    ("sqrtlimiter", "the square-root von Mises limiter f = Y/sqrt(3 J2) (radial return onto the yield surface)"),
+    ("stageplastic", "phi0 and the limiter committed after the predictor as well as after the step"),
+    ("support2h", "a cubic spline of support 2h with the paper's h: h doubled to 7.5 dx (~1,800 neighbours), "
+                  "fof linking length with it"),
+]
+
+
+def cell(row, key, fmt):
+    """A CSV value formatted, or a dash where an older CSV lacks the column."""
+    return fmt % float(row[key]) if row.get(key) not in (None, "") else "-"
 
 
 def load(path):
@@ -50,28 +63,34 @@ def main():
            "quarter: 10.4 mm, 39 mm). Each snapshot of collide is analysed with fof (linking length h) and "
            "fourpop. The paper (Table 2) finds m1/m_tot = 1.00 at 10 m/s (sticking) and 0.54 at 12.5 m/s "
            "(fragmentation) at full resolution.", "",
-           "Made by `make -C pipelines outcome` (variables OUT_RES, OUT_V, OUT_T_END, OUT_DT, OUT_VARIANTS; "
-           "variant `avclassical` is alpha = beta = 0.5, the classical alpha = 1, beta = 2 for a kernel of "
-           "support 2h).", "", "![m1/m_tot and N_pw against end time](figures/%s)" % os.path.basename(args.figure), "",
-           "## Final state of each run", "",
-           "| run | t_end [s] | m1/m_tot | paper | N_pw | paper | N_sr | outcome |", "|---|---|---|---|---|---|---|---|"]
+           "Made by `make -C pipelines outcome` (variables OUT_RES, OUT_V, OUT_T_END, OUT_DT, OUT_VARIANTS). "
+           "A run is named resolution_speed_variant; the variants of MODEL.md's choices:", ""]
+    out += ["- `%s`: %s" % v for v in VARIANTS]
+    out += ["", "![m1/m_tot and N_pw against end time](figures/%s)" % os.path.basename(args.figure), "",
+            "## Final state of each run", "",
+            "f(phi >= 0.42) is the mass fraction at filling factor 0.42 or more (the paper's Fig. 6: more than 85 % "
+            "of the mass of its fragments), phi_max the densest particle.", "",
+            "| run | t_end [s] | m1/m_tot | paper | N_pw | paper | N_sr | f(phi >= 0.42) | phi_max | outcome |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for label, rows in sorted(runs.items()):
         v = label.split("_")[1][1:]
         r = rows[-1]
         pm, pn = PAPER.get(v, ("", ""))
-        out.append("| %s | %.3f | %.3f | %s | %s | %s | %s | %s |" % (label, float(r["time"]), float(r["m1_over_mtot"]),
-                                                                     pm, r["N_pw"], pn, r["N_sr"], r["outcome"]))
+        out.append("| %s | %.3f | %.3f | %s | %s | %s | %s | %s | %s | %s |" % (
+            label, float(r["time"]), float(r["m1_over_mtot"]), pm, r["N_pw"], pn, r["N_sr"],
+            cell(r, "f_phi_ge_042", "%.3f"), cell(r, "phi_max", "%.3f"), r["outcome"]))
     if args.notes:
         with open(args.notes) as f:
             out += ["", f.read().rstrip()]
     out += ["", "## Against end time", ""]
     for label, rows in sorted(runs.items()):
-        out += ["### " + label, "", "| t [s] | m1/m_tot | m2/m_tot | N_pw | N_sr | E_tot [J] | outcome |",
-                "|---|---|---|---|---|---|---|"]
+        out += ["### " + label, "",
+                "| t [s] | m1/m_tot | m2/m_tot | N_pw | N_sr | E_tot [J] | f(phi >= 0.42) | phi_max | outcome |",
+                "|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
-            out.append("| %.3f | %.4f | %.4f | %s | %s | %.3f | %s |" % (float(r["time"]), float(r["m1_over_mtot"]),
-                                                                      float(r["m2_over_mtot"]), r["N_pw"], r["N_sr"],
-                                                                      float(r["E_tot"]), r["outcome"]))
+            out.append("| %.3f | %.4f | %.4f | %s | %s | %.3f | %s | %s | %s |" % (
+                float(r["time"]), float(r["m1_over_mtot"]), float(r["m2_over_mtot"]), r["N_pw"], r["N_sr"],
+                float(r["E_tot"]), cell(r, "f_phi_ge_042", "%.3f"), cell(r, "phi_max", "%.3f"), r["outcome"]))
         out.append("")
     tmp = args.out + ".part"
     with open(tmp, "w") as f:

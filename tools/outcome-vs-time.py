@@ -2,8 +2,8 @@
 """The collision outcome against the end time of the run.
 
 For each collide snapshot given, run fof and fourpop and collect m1/m_tot,
-N_pw, N_sr and the outcome class; write a CSV and, optionally, a Markdown
-table and a plot. Used by `make -C pipelines outcome` (validation f of
+N_pw, N_sr and the outcome class, and the compaction (the mass fraction at
+phi >= 0.42, the paper's Fig. 6 measure, and the largest phi); write a CSV. Used by `make -C pipelines outcome` (validation f of
 collide: how long to simulate is measured, not guessed).
 
 usage: outcome-vs-time.py --bin BIN --label LABEL --csv OUT.csv SNAP.h5...
@@ -15,6 +15,21 @@ import subprocess
 import sys
 
 import h5py
+import numpy as np
+
+PHI_COMPACT = 0.42  # the paper's Fig. 6: > 85 % of the fragment mass ends above it
+
+
+def rho_s(parameters):
+    """material.rho_s of the scene TOML (MODEL.md Sect. 1 default 2000 kg/m^3)."""
+    section = ""
+    for line in parameters.splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            section = line
+        elif section == "[material]" and line.split("=")[0].strip() == "rho_s":
+            return float(line.split("=")[1])
+    return 2000.0
 
 
 def populations(bin_dir, snap, work):
@@ -28,7 +43,12 @@ def populations(bin_dir, snap, work):
         a = dict(f.attrs)
     with h5py.File(snap) as f:
         a["time"] = float(f.attrs["time"])
-        a["m_tot"] = float(f["particles/mass"][:].sum())
+        m = f["particles/mass"][:]
+        a["m_tot"] = float(m.sum())
+        toml = f["parameters"].attrs["toml"]
+        phi = f["particles/density"][:] / rho_s(toml.decode() if isinstance(toml, bytes) else toml)
+        a["f_compact"] = float(m[phi >= PHI_COMPACT].sum() / m.sum())
+        a["phi_max"] = float(phi.max())
     return a
 
 
@@ -47,7 +67,8 @@ def main():
         outcome = outcome.decode() if isinstance(outcome, bytes) else str(outcome)
         rows.append({"label": args.label, "time": a["time"], "m1_over_mtot": a["m1"] / a["m_tot"],
                      "m2_over_mtot": a["m2"] / a["m_tot"], "N_pw": int(a["N_pw"]), "N_sr": int(a["N_sr"]),
-                     "E_tot": a["E_tot"], "outcome": outcome})
+                     "E_tot": a["E_tot"], "f_phi_ge_042": a["f_compact"], "phi_max": a["phi_max"],
+                     "outcome": outcome})
     rows.sort(key=lambda r: r["time"])
     tmp = args.csv + ".part"
     with open(tmp, "w", newline="") as f:
