@@ -52,7 +52,7 @@ $(OUT_DIR)/%/outcome.csv: $(BIN)/mkgrid $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
 	  --set projectile.velocity=$(vel) $(var_set_$(var)) -o $(@D)/grid.h5
 	$(BIN)/collide --quiet --resume --force $(@D)/grid.h5 -o $(@D)/final.h5 \
 	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log
-	$(PY) $(ROOT)/tools/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap*.h5 $(@D)/final.h5 > $(@D)/outcome.txt
+	$(PY) $(ROOT)/tools/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap[0-9][0-9][0-9].h5 $(@D)/final.h5 > $(@D)/outcome.txt
 
 $(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/tools/outcome-report.py outcome_notes.md
 	$(PY) $(ROOT)/tools/outcome-report.py --out $@ --figure $(DOCS)/figures/outcome_vs_time.png --notes outcome_notes.md $(OUT_CSVS)
