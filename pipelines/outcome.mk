@@ -29,12 +29,15 @@ var_set_avweak      := --set sph.alpha=0.25 --set sph.beta=0.25
 var_set_sqrtlimiter := --set material.yield_limiter=sqrt
 var_set_stageplastic := --set integrator.plastic_update=stage
 # A cubic spline of support 2h with the paper's h is ours with h doubled
-# (7.5 dx, about 1,800 neighbours); the fof linking length follows it. `=`,
-# not `:=`: the recipe sets $(res) first.
-h2_full    := 19.5e-3
-h2_half    := 39e-3
-h2_quarter := 78e-3
-var_set_support2h     = --set sph.smoothing_length=$(h2_$(res))
+# (7.5 dx, about 1,800 neighbours); the fof linking length follows it
+# (`=`, not `:=`: the recipe sets $(res) first; a variant's h replaces the
+# resolution's, since a key may be set only once.)
+res_dx_full    := 2.6e-3
+res_dx_half    := 5.2e-3
+res_dx_quarter := 10.4e-3
+var_set_support2h :=
+var_h_support2h    = $(if $(filter full,$(res)),19.5e-3,$(if $(filter half,$(res)),39e-3,78e-3))
+grid_set = $(if $(var_h_$(var)),--set lattice.spacing=$(res_dx_$(res)) --set sph.smoothing_length=$(var_h_$(var)),$(res_set_$(res)))
 
 OUT_CSVS := $(foreach r,$(OUT_RES),$(foreach v,$(OUT_V),$(foreach x,$(OUT_VARIANTS),$(OUT_DIR)/$(r)_v$(v)_$(x)/outcome.csv)))
 
@@ -48,7 +51,7 @@ $(OUT_DIR)/%/outcome.csv: $(BIN)/mkgrid $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
 	$(eval res := $(word 1,$(parts)))
 	$(eval vel := $(patsubst v%,%,$(word 2,$(parts))))
 	$(eval var := $(word 3,$(parts)))
-	test -f $(@D)/grid.h5 || $(BIN)/mkgrid --quiet --config scenes/paper.toml $(res_set_$(res)) \
+	test -f $(@D)/grid.h5 || $(BIN)/mkgrid --quiet --config scenes/paper.toml $(grid_set) \
 	  --set projectile.velocity=$(vel) $(var_set_$(var)) -o $(@D)/grid.h5
 	$(BIN)/collide --quiet --resume --force $(@D)/grid.h5 -o $(@D)/final.h5 \
 	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log
