@@ -28,7 +28,6 @@ class CubicSpline {
     return norm_ * inv_h_ * (-6.0 * t * t);
   }
 
-
   // Branch-free forms for 0 <= r < h (the pair loop's neighbours), which
   // compile to SIMD selects. gradient_factor_nonzero is (dW/dr) / r, so that
   // grad_a W_ab = gradient_factor_nonzero(r) x_ab [1/m^5]; finite at r = 0

@@ -18,10 +18,20 @@ OUT_DT       ?= 0.02
 OUT_VARIANTS ?= default
 OUT_SNAPS     = $(shell $(PY) -c 'import sys; t,d=map(float,sys.argv[1:]); n=int(round(t/d)); print("[" + ",".join("%g" % (d*k) for k in range(1, n+1)) + "]")' $(OUT_T_END) $(OUT_DT))
 
-# Resolution -> lattice spacing and smoothing length (h = 3.75 dx).
-res_set_full    := --set lattice.spacing=2.6e-3 --set sph.smoothing_length=9.75e-3
-res_set_half    := --set lattice.spacing=5.2e-3 --set sph.smoothing_length=19.5e-3
-res_set_quarter := --set lattice.spacing=10.4e-3 --set sph.smoothing_length=39e-3
+# Resolution -> lattice spacing dx and smoothing length h = 3.75 dx; h2 is
+# the doubled h of the support-2h variant.
+res_dx_full    := 2.6e-3
+res_h_full     := 9.75e-3
+res_h2_full    := 19.5e-3
+res_dx_half    := 5.2e-3
+res_h_half     := 19.5e-3
+res_h2_half    := 39e-3
+res_dx_quarter := 10.4e-3
+res_h_quarter  := 39e-3
+res_h2_quarter := 78e-3
+res_set_full    := --set lattice.spacing=$(res_dx_full) --set sph.smoothing_length=$(res_h_full)
+res_set_half    := --set lattice.spacing=$(res_dx_half) --set sph.smoothing_length=$(res_h_half)
+res_set_quarter := --set lattice.spacing=$(res_dx_quarter) --set sph.smoothing_length=$(res_h_quarter)
 # Variants of the choices of MODEL.md (Sects. 3-4), measured in docs/outcome.md.
 var_set_default      :=
 var_set_avclassical := --set sph.alpha=0.5 --set sph.beta=0.5
@@ -29,15 +39,11 @@ var_set_avweak      := --set sph.alpha=0.25 --set sph.beta=0.25
 var_set_sqrtlimiter := --set material.yield_limiter=sqrt
 var_set_stageplastic := --set integrator.plastic_update=stage
 # A cubic spline of support 2h with the paper's h is ours with h doubled
-# (7.5 dx, about 1,800 neighbours); the fof linking length follows it
-# (`=`, not `:=`: the recipe sets $(res) first; a variant's h replaces the
-# resolution's, since a key may be set only once.)
-res_dx_full    := 2.6e-3
-res_dx_half    := 5.2e-3
-res_dx_quarter := 10.4e-3
-var_set_support2h :=
-var_h_support2h    = $(if $(filter full,$(res)),19.5e-3,$(if $(filter half,$(res)),39e-3,78e-3))
-grid_set = $(if $(var_h_$(var)),--set lattice.spacing=$(res_dx_$(res)) --set sph.smoothing_length=$(var_h_$(var)),$(res_set_$(res)))
+# (7.5 dx, about 1,800 neighbours); the fof linking length follows it. A
+# variant's h replaces the resolution's (a key may be set only once); `=`,
+# not `:=`, since the recipe sets $(res) and $(var) first.
+var_h_support2h = $(res_h2_$(res))
+grid_set = --set lattice.spacing=$(res_dx_$(res)) --set sph.smoothing_length=$(or $(var_h_$(var)),$(res_h_$(res)))
 
 OUT_CSVS := $(foreach r,$(OUT_RES),$(foreach v,$(OUT_V),$(foreach x,$(OUT_VARIANTS),$(OUT_DIR)/$(r)_v$(v)_$(x)/outcome.csv)))
 

@@ -13,6 +13,7 @@ import csv
 import os
 import subprocess
 import sys
+import tomllib
 
 import h5py
 import numpy as np
@@ -22,14 +23,7 @@ PHI_COMPACT = 0.42  # the paper's Fig. 6: > 85 % of the fragment mass ends above
 
 def rho_s(parameters):
     """material.rho_s of the scene TOML (MODEL.md Sect. 1 default 2000 kg/m^3)."""
-    section = ""
-    for line in parameters.splitlines():
-        line = line.strip()
-        if line.startswith("["):
-            section = line
-        elif section == "[material]" and line.split("=")[0].strip() == "rho_s":
-            return float(line.split("=")[1])
-    return 2000.0
+    return float(tomllib.loads(parameters).get("material", {}).get("rho_s", 2000.0))
 
 
 def populations(bin_dir, snap, work):
