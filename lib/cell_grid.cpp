@@ -17,7 +17,8 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
   cell_ = cell;
   std::size_t n = pos[0].size();
   if (n >= (std::size_t(1) << 32)) throw Error("more than 2^32 particles are not supported");
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  auto& keyed = keyed_;  // kept between builds: no allocation a step
+  keyed.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) keyed[i] = {key_of(pos[0][i], pos[1][i], pos[2][i]), std::uint32_t(i)};
   // Already sorted (the common case after a permutation): skip the sort.
@@ -26,8 +27,10 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
   order_.resize(n);
   cell_key_.clear();
   start_.clear();
+  sorted_ = true;
   for (std::size_t i = 0; i < n; ++i) {
     order_[i] = keyed[i].second;
+    sorted_ &= order_[i] == i;
     if (i == 0 || keyed[i].first != keyed[i - 1].first) {
       cell_key_.push_back(keyed[i].first);
       start_.push_back(std::uint32_t(i));
@@ -48,6 +51,7 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
 
 void CellGrid::mark_permuted() {
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = std::uint32_t(i);
+  sorted_ = true;
 }
 
 std::int64_t CellGrid::cell_of(double x, double y, double z) const { return find(key_of(x, y, z)); }

@@ -8,6 +8,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dustsph {
@@ -39,6 +40,34 @@ class CellGrid {
           if (n >= 0) f(start_[n], start_[n + 1]);
         }
   }
+  // The same block as runs of particles: cells adjacent along z that are
+  // also adjacent in the cell order (keys ascend, z fastest) are one call
+  // f(begin, end); the particles come in the same order as from
+  // for_each_neighbour_cell. The next cell of a run is checked by its key,
+  // so most of the block needs no hash lookup.
+  template <class F>
+  void for_each_neighbour_run(std::size_t c, int reach, F&& f) const {
+    std::uint64_t k = cell_key_[c];
+    std::int64_t ix = std::int64_t(k >> 42) & kMask, iy = std::int64_t(k >> 21) & kMask, iz = std::int64_t(k) & kMask;
+    const std::int64_t ncell = std::int64_t(cell_key_.size());
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy) {
+        std::int64_t first = -1, last = -1;
+        for (int dz = -reach; dz <= reach; ++dz) {
+          const std::uint64_t key = pack(ix + dx, iy + dy, iz + dz);
+          const std::int64_t n = (last >= 0 && last + 1 < ncell && cell_key_[last + 1] == key) ? last + 1 : find(key);
+          if (n >= 0 && last >= 0 && n == last + 1) {
+            last = n;
+            continue;
+          }
+          if (first >= 0) f(start_[first], start_[last + 1]);
+          first = last = n;  // -1 when the cell is empty
+        }
+        if (first >= 0) f(start_[first], start_[last + 1]);
+      }
+  }
+  // True when the particle arrays are in cell order (order() is identity).
+  bool sorted() const { return sorted_; }
   // The cell of a point; -1 if no particle is there.
   std::int64_t cell_of(double x, double y, double z) const;
 
@@ -65,6 +94,8 @@ class CellGrid {
   std::vector<std::uint64_t> cell_key_;  // one per occupied cell, ascending
   std::vector<std::uint32_t> start_;     // cells() + 1 offsets into order_
   std::vector<std::int64_t> table_;      // hash slot -> cell, -1 empty
+  bool sorted_ = false;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed_;  // (key, particle), build's scratch
 };
 
 }  // namespace dustsph

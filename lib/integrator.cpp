@@ -21,6 +21,7 @@ IntegratorParams IntegratorParams::from(const Scene& scene) {
   ip.dt_max = scene.real("integrator.dt_max");
   for (double b : scene.reals("run.kinematic_bodies")) ip.kinematic_bodies.push_back(int(b));
   ip.plastic_each_stage = scene.string("integrator.plastic_update") == "stage";
+  ip.leapfrog = scene.string("integrator.scheme") == "leapfrog";
   return ip;
 }
 
@@ -80,11 +81,24 @@ namespace {
 double seconds_since(double t0) { return omp_get_wtime() - t0; }
 }  // namespace
 
+void Integrator::permute_half_step(const std::vector<std::uint32_t>& order) {
+  auto apply = [&](std::vector<double>& v) {
+    if (v.size() != order.size()) return;
+    scratch_.resize(v.size());
+    for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = v[order[i]];
+    v.swap(scratch_);
+  };
+  for (auto& c : vh_) apply(c);
+  apply(rhoh_);
+  for (auto& c : Sh_) apply(c);
+}
+
 void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
   double t0 = omp_get_wtime();
   grid_.build(p.pos, solver_->cell_size());
   if (sort) {  // re-sort the arrays by cell once a step, for locality
-    p.permute(grid_.order());
+    p.permute(grid_.order(), scratch_);
+    if (ip_.leapfrog) permute_half_step(grid_.order());
     grid_.mark_permuted();
   }
   r.seconds_search += seconds_since(t0);
@@ -96,6 +110,98 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
 }
 
 StepResult Integrator::step(Particles& p, double dt_limit) {
+  return ip_.leapfrog ? step_leapfrog(p, dt_limit) : step_heun(p, dt_limit);
+}
+
+namespace {
+// The arrays of a set of rates that the leapfrog carries, by name.
+template <class R, class V>
+std::vector<std::pair<std::string, V*>> carried_arrays(R& k, bool xsph) {
+  std::vector<std::pair<std::string, V*>> out;
+  const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], &k.dvel[d]});
+  if (xsph)
+    for (int d = 0; d < 3; ++d) out.push_back({std::string("dpos_") + axis[d], &k.dpos[d]});
+  out.push_back({"drho", &k.drho});
+  for (int c = 0; c < 6; ++c) out.push_back({"dS_" + std::to_string(c), &k.dS[c]});
+  out.push_back({"signal", &k.signal});
+  return out;
+}
+}  // namespace
+
+std::vector<std::pair<std::string, const std::vector<double>*>> Integrator::carried() const {
+  if (!carried_) return {};
+  return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph());
+}
+
+bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
+                                 std::size_t n) {
+  carried_ = false;
+  if (!ip_.leapfrog) return false;
+  k1_.resize(n, solver_->xsph());
+  for (const auto& [name, dst] : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph())) {
+    const std::vector<double>* src = nullptr;
+    for (const auto& a : arrays)
+      if (a.first == name) src = &a.second;
+    if (!src || src->size() != n) return false;
+    *dst = *src;
+  }
+  carried_ = true;
+  return true;
+}
+
+StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
+  StepResult r;
+  const std::size_t n = p.size();
+  const bool xsph = solver_->xsph();
+  // The first step (or one after a change of the particle set) evaluates
+  // the rates at the current state.
+  if (!carried_ || k1_.drho.size() != n) stage(p, k1_, true, r);
+
+  double t0 = omp_get_wtime();
+  const double dt = choose_dt(p, k1_, dt_limit);
+  r.dt = dt;
+  const double half = 0.5 * dt;
+  for (auto& c : vh_) c.resize(n);
+  rhoh_.resize(n);
+  for (auto& c : Sh_) c.resize(n);
+  // Kick to the half step, drift, and predict y_n + dt k_n for the rates.
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int d = 0; d < 3; ++d) {
+      const double v = p.vel[d][a], vh = v + half * k1_.dvel[d][a];
+      vh_[d][a] = vh;
+      // XSPH drifts with its smoothed velocity, corrected to the half step.
+      p.pos[d][a] += dt * (xsph ? k1_.dpos[d][a] - v + vh : vh);
+      p.vel[d][a] = vh + half * k1_.dvel[d][a];
+    }
+    rhoh_[a] = p.density[a] + half * k1_.drho[a];
+    p.density[a] = rhoh_[a] + half * k1_.drho[a];
+    for (int c = 0; c < 6; ++c) {
+      Sh_[c][a] = p.stress[c][a] + half * k1_.dS[c][a];
+      p.stress[c][a] = Sh_[c][a] + half * k1_.dS[c][a];
+    }
+  }
+  if (ip_.plastic_each_stage) solver_->commit(p);
+  r.seconds_update += seconds_since(t0);
+
+  stage(p, k1_, true, r);
+
+  t0 = omp_get_wtime();
+  // Kick to the end of the step with the new rates.
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int d = 0; d < 3; ++d) p.vel[d][a] = vh_[d][a] + half * k1_.dvel[d][a];
+    p.density[a] = rhoh_[a] + half * k1_.drho[a];
+    for (int c = 0; c < 6; ++c) p.stress[c][a] = Sh_[c][a] + half * k1_.dS[c][a];
+  }
+  r.yielded = solver_->commit(p);
+  carried_ = true;
+  r.seconds_update += seconds_since(t0);
+  return r;
+}
+
+StepResult Integrator::step_heun(Particles& p, double dt_limit) {
   StepResult r;
   const std::size_t n = p.size();
   const bool xsph = solver_->xsph();

@@ -1,15 +1,29 @@
-// Second-order time integration (MODEL.md Sect. 4): Heun's predictor-
-// corrector with an adaptive step,
+// Second-order time integration (MODEL.md Sect. 4) with an adaptive step,
 //   dt = min_a( C h / max(signal_a, |v_a - v_cm|) , F sqrt(h / |a_a|) ),
 //   dt <= dt_max,
-// chosen from the rates at the start of the step. The plastic state is
-// committed once per step on the end-of-step state (MODEL.md Sect. 2, choice;
-// integrator.plastic_update = "stage" commits after the predictor too).
-// The particles are re-sorted by cell at the start of every step.
+// chosen from the rates at the start of the step. Two schemes
+// (integrator.scheme):
+//   leapfrog  kick-drift-kick (velocity Verlet), one force evaluation a step:
+//               y_1/2 = y_n + dt/2 k_n,  x_n+1 = x_n + dt v_1/2,
+//               k_n+1 = k(x_n+1, y_1/2 + dt/2 k_n),  y_n+1 = y_1/2 + dt/2 k_n+1,
+//             for y = (v, rho, S): density and deviatoric stress are kicked
+//             like the velocity. The rates depend on v, rho and S, so they
+//             are evaluated on the predicted y_n + dt k_n (as in Phantom,
+//             Price et al. 2018); k_n+1 is carried into the next step. The
+//             rates see S scaled onto the yield surface where the predicted
+//             S lies outside it (SphParams::yield_limited_rates): without
+//             this the carried rates act with a stress that the end-of-step
+//             commit has already limited (measured: docs/accuracy.md).
+//   heun      Heun's predictor-corrector, two force evaluations a step.
+// The plastic state is committed once per step on the end-of-step state
+// (MODEL.md Sect. 2, choice; integrator.plastic_update = "stage" also commits
+// the state the rates are evaluated on). The particles are re-sorted by cell
+// at every evaluation that starts a step.
 #pragma once
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -22,13 +36,14 @@ struct IntegratorParams {
   double dt_min = 1e-9, dt_max = 1e-3;
   std::vector<int> kinematic_bodies;  // move at constant velocity, state frozen
   bool plastic_each_stage = false;    // also commit the plastic state after the predictor
+  bool leapfrog = true;               // integrator.scheme: leapfrog (default) or heun
   static IntegratorParams from(const Scene& scene);  // the integrator.* and run.kinematic_bodies keys
 };
 
 struct StepResult {
   double dt = 0;
   std::size_t yielded = 0;          // particles that yielded plastically
-  std::size_t interactions = 0;     // pair interactions over both stages
+  std::size_t interactions = 0;     // pair interactions over the step's force evaluations
   double seconds_search = 0, seconds_rates = 0, seconds_update = 0;
 };
 
@@ -44,11 +59,24 @@ class Integrator {
   StepResult step(Particles& p, double dt_limit);
   const Solver& solver() const { return *solver_; }
 
+  // The rates the leapfrog carries from one step into the next, by name, in
+  // the particles' current order; empty for Heun and before the first step.
+  // A checkpoint stores them, and restore_carried() takes them back, so that
+  // a resumed run continues bit for bit.
+  std::vector<std::pair<std::string, const std::vector<double>*>> carried() const;
+  // Fills the carried rates from `arrays` (the names of carried()); false,
+  // and nothing carried, when a name is missing or a size is not n.
+  bool restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays, std::size_t n);
+
  private:
+  StepResult step_heun(Particles& p, double dt_limit);
+  StepResult step_leapfrog(Particles& p, double dt_limit);
   double choose_dt(const Particles& p, const Rates& k, double dt_limit) const;
   void freeze_kinematic(const Particles& p, Rates& k) const;
-  // Bins the particles (re-sorting them when `sort`) and evaluates the rates.
+  // Bins the particles (re-sorting them, and the half-step state, when
+  // `sort`) and evaluates the rates.
   void stage(Particles& p, Rates& k, bool sort, StepResult& r);
+  void permute_half_step(const std::vector<std::uint32_t>& order);
   std::unique_ptr<Solver> solver_;
   IntegratorParams ip_;
   CellGrid grid_;
@@ -57,6 +85,12 @@ class Integrator {
   std::array<std::vector<double>, 3> x0_, v0_;
   std::vector<double> rho0_;
   std::array<std::vector<double>, 6> S0_;
+  // Leapfrog: the half-step state y_1/2; k1_ holds the carried rates.
+  std::array<std::vector<double>, 3> vh_;
+  std::vector<double> rhoh_;
+  std::array<std::vector<double>, 6> Sh_;
+  bool carried_ = false;
+  std::vector<double> scratch_;
 };
 
 }  // namespace dustsph

@@ -26,6 +26,10 @@ void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vect
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   std::vector<double> d;
+  permute(order, d);
+}
+
+void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& d) {
   std::vector<std::uint64_t> u;
   std::vector<std::int64_t> l;
   std::vector<std::int32_t> b;

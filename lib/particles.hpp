@@ -24,8 +24,11 @@ struct Particles {
 
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);  // fragment is left as it is
-  // Reorders every array by `order` (new index i takes old index order[i]).
+  // Reorders every array by `order` (new index i takes old index order[i]);
+  // `scratch` (of any size) is reused for the double arrays, so that a
+  // caller that permutes every step does not allocate every step.
   void permute(const std::vector<std::uint32_t>& order);
+  void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch);
 };
 
 }  // namespace dustsph

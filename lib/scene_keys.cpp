@@ -106,6 +106,8 @@ const std::vector<KeySpec>& Scene::keys() {
       {"integrator.dt_min", KeyType::Real, "1e-9", "", 0, inf, true, true, "", "s",
        "a step below this stops the run with a diagnosis"},
       {"integrator.dt_max", KeyType::Real, "1e-3", "", 0, inf, true, true, "", "s", "upper bound of the step"},
+      {"integrator.scheme", KeyType::String, "\"leapfrog\"", "", 0, 0, false, false, "leapfrog|heun", "",
+       "time integration: kick-drift-kick leapfrog, one force evaluation a step, or Heun's predictor-corrector, two"},
       {"integrator.plastic_update", KeyType::String, "\"step\"", "", 0, 0, false, false, "step|stage", "",
        "when phi0 and the limiter are committed: after each accepted step (MODEL.md Sect. 3), or after every stage"},
 

@@ -82,6 +82,7 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   sp.art_n = scene.real("sph.artificial_stress_n");
   sp.xsph = scene.real("sph.xsph");
   sp.dx = dx;
+  sp.yield_limited_rates = scene.string("integrator.scheme") == "leapfrog";
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.origin("sph.artificial_stress"));
   const std::string model = scene.string("material.model");

@@ -58,16 +58,19 @@ struct PorousLaw {
     double phi = rho / rho_s;
     Regime regime;
     material.commit(phi, phi0, regime);
-    double j2 = 0.5 * (S[0] * S[0] + S[3] * S[3] + S[5] * S[5]) + S[1] * S[1] + S[2] * S[2] + S[4] * S[4];
-    double y = material.shear_strength(phi);
-    bool sheared = false;
-    if (3.0 * j2 > y * y) {
-      double f = y * y / (3.0 * j2);
-      if (limiter == YieldLimiter::SquareRoot) f = std::sqrt(f);
+    const double f = yield_factor(rho, S);
+    if (f < 1.0)
       for (int c = 0; c < 6; ++c) S[c] *= f;
-      sheared = true;
-    }
-    return sheared || regime != Regime::Elastic;
+    return f < 1.0 || regime != Regime::Elastic;
+  }
+  // The von Mises factor f of S (1 inside the yield surface, Y = Y(phi)).
+  double yield_factor(double rho, const double* S) const {
+    if (!plastic) return 1.0;
+    const double j2 = 0.5 * (S[0] * S[0] + S[3] * S[3] + S[5] * S[5]) + S[1] * S[1] + S[2] * S[2] + S[4] * S[4];
+    const double y = material.shear_strength(rho / rho_s);
+    if (!(3.0 * j2 > y * y)) return 1.0;
+    const double f = y * y / (3.0 * j2);
+    return limiter == YieldLimiter::SquareRoot ? std::sqrt(f) : f;
   }
 };
 
@@ -80,6 +83,7 @@ struct ElasticLaw {
             std::sqrt((bulk_modulus + 4.0 / 3.0 * shear_modulus) / rho)};
   }
   bool commit(double, double&, double*) const { return false; }
+  double yield_factor(double, const double*) const { return 1.0; }
 };
 
 }  // namespace dustsph

@@ -30,6 +30,9 @@
 //                   pair loop (the same stage's velocities).
 #pragma once
 #include <Eigen/Dense>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,6 +50,10 @@ struct SphParams {
   double art_eps = 0, art_n = 4;  // artificial stress (Gray, Monaghan & Swift 2001)
   double dx = 0;         // initial particle spacing, for f_ab = W(r)/W(dx)
   double xsph = 0;       // XSPH epsilon
+  // The rates see S scaled onto the yield surface (the law's limiter) where
+  // the stored S lies outside it: the leapfrog's one evaluation is on a
+  // predicted state that the end-of-step commit has not limited.
+  bool yield_limited_rates = false;
 };
 
 // Time derivatives of the state, and what the step-size control needs.
@@ -71,31 +78,103 @@ struct StageScratch {
   std::array<std::vector<double>, 6> P;  // sigma / rho^2
   std::array<std::vector<double>, 6> R;  // artificial stress / rho^2
   std::vector<double> vol, bulk_speed, shear_modulus, long_speed;
+  std::vector<double> stress_scale;  // the von Mises factor the rates apply to S (1: none)
   std::vector<double> av_switch;  // Balsara factor f_a (Switch only)
 };
 
-// The neighbours of one particle, gathered contiguously (one per thread).
-struct NeighbourBuffer {
-  std::vector<double> dx, dy, dz, r2, ux, uy, uz, vol, mass, rho, c, sw;
-  std::array<std::vector<double>, 6> P, R;
+// The neighbours of one particle: their indices, in candidate order (one
+// buffer per thread), with room for the vector selection's overhang.
+struct NeighbourList {
+  std::vector<std::uint32_t> index;
   void reserve(std::size_t n) {
-    if (dx.size() >= n) return;
-    for (auto* v : {&dx, &dy, &dz, &r2, &ux, &uy, &uz, &vol, &mass, &rho, &c, &sw}) v->resize(n);
-    for (auto& v : P) v.resize(n);
-    for (auto& v : R) v.resize(n);
+    if (index.size() < n + 8) index.resize(n + 8);
   }
 };
 
-// The candidates of cell c: the particles of the (2 reach + 1)^3 block of
-// cells around it, in a fixed order (so the sums are the same bits for any
-// number of threads).
-inline void gather_candidates(const CellGrid& grid, std::size_t c, int reach, std::vector<std::uint32_t>& cand) {
-  const auto& order = grid.order();
-  cand.clear();
-  grid.for_each_neighbour_cell(c, reach, [&](std::uint32_t b0, std::uint32_t b1) {
-    for (std::uint32_t k = b0; k < b1; ++k) cand.push_back(order[k]);
-  });
-}
+// The candidates of one cell: the particles of the (2 reach + 1)^3 block of
+// cells around it, in a fixed order (so that the sums are the same bits for
+// any number of threads). When the particle arrays are in cell order they are
+// runs of consecutive indices, read in place; otherwise their indices and
+// positions are copied here.
+struct CandidateBuffer {
+  std::vector<std::uint32_t> run_begin, run_end;  // sorted arrays: the runs
+  std::vector<std::uint32_t> index;               // otherwise: the candidates
+  std::vector<double> x, y, z;
+  std::size_t size = 0;  // number of candidates
+  bool in_place = false;
+
+  void load(const CellGrid& grid, std::size_t c, int reach, const std::vector<double>& px,
+            const std::vector<double>& py, const std::vector<double>& pz) {
+    in_place = grid.sorted();
+    size = 0;
+    run_begin.clear(), run_end.clear();
+    const auto& order = grid.order();
+    grid.for_each_neighbour_run(c, reach, [&](std::uint32_t b0, std::uint32_t b1) {
+      size += b1 - b0;
+      if (in_place) {
+        run_begin.push_back(b0), run_end.push_back(b1);
+        return;
+      }
+      if (x.size() < size) index.resize(2 * size), x.resize(2 * size), y.resize(2 * size), z.resize(2 * size);
+      for (std::uint32_t k = b0, q = std::uint32_t(size - (b1 - b0)); k < b1; ++k, ++q) {
+        const std::uint32_t b = order[k];
+        index[q] = b, x[q] = px[b], y[q] = py[b], z[q] = pz[b];
+      }
+    });
+  }
+
+  // Writes the candidates b != a closer than sqrt(h2) to (xa, ya, za) to
+  // `out`, in candidate order; returns their number. `out` has room for
+  // size + 8 entries (the vector selection's overhang).
+  std::size_t select(std::uint32_t a, double xa, double ya, double za, double h2, const std::vector<double>& px,
+                     const std::vector<double>& py, const std::vector<double>& pz, std::uint32_t* out) const {
+    std::size_t m = 0;
+    if (in_place) {
+      for (std::size_t r = 0; r < run_begin.size(); ++r)
+        m = select_run(a, xa, ya, za, h2, px.data(), py.data(), pz.data(), nullptr, run_begin[r], run_end[r], out, m);
+    } else {
+      m = select_run(a, xa, ya, za, h2, x.data(), y.data(), z.data(), index.data(), 0, std::uint32_t(size), out, m);
+    }
+    return m;
+  }
+
+ private:
+  // The candidates k in [k0, k1) of the arrays (cx, cy, cz), with particle
+  // index idx[k] (or k itself when idx is null), appended to out[m...].
+  static std::size_t select_run(std::uint32_t a, double xa, double ya, double za, double h2, const double* cx,
+                                const double* cy, const double* cz, const std::uint32_t* idx, std::uint32_t k0,
+                                std::uint32_t k1, std::uint32_t* out, std::size_t m) {
+    std::uint32_t k = k0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // Eight candidates a lane-set (the last one masked): the distance test as
+    // a mask, the selected indices compressed in a register (a compress
+    // straight to memory is slow on some processors) and stored unmasked.
+    const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
+    const __m512d vh2 = _mm512_set1_pd(h2);
+    const __m256i va = _mm256_set1_epi32(int(a)), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    for (; k < k1; k += 8) {
+      const __mmask8 live = k1 - k >= 8 ? __mmask8(0xff) : __mmask8((1u << (k1 - k)) - 1);
+      const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(live, cx + k));
+      const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(live, cy + k));
+      const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(live, cz + k));
+      const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      const __m256i id = idx ? _mm256_maskz_loadu_epi32(live, idx + k) : _mm256_add_epi32(_mm256_set1_epi32(int(k)), lane);
+      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(id, va);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + m), _mm256_maskz_compress_epi32(keep, id));
+      m += std::size_t(__builtin_popcount(keep));
+    }
+#else
+    for (; k < k1; ++k) {
+      const double dx = xa - cx[k], dy = ya - cy[k], dz = za - cz[k];
+      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+      const std::uint32_t b = idx ? idx[k] : k;
+      out[m] = b;
+      m += (r2 < h2) & (b != a);
+    }
+#endif
+    return m;
+  }
+};
 
 // G <- G M^-1 for the symmetric M (xx xy xz yy yz zz): the kernel-gradient
 // correction of the velocity gradient. Where M is near singular (a particle
@@ -131,18 +210,20 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
   const auto &vx = p.vel[0], &vy = p.vel[1], &vz = p.vel[2];
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> cand;
-    cand.reserve(2048);
+    CandidateBuffer cb;
+    NeighbourList nb;
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
-      gather_candidates(grid, c, reach, cand);
+      cb.load(grid, c, reach, x, y, z);
+      nb.reserve(cb.size);
       for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
         const std::uint32_t a = order[k];
         double G[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // sum_b V_b (v_b - v_a) (x) grad W_ab
-        for (std::uint32_t b : cand) {
+        const std::size_t m = cb.select(a, x[a], y[a], z[a], h2, x, y, z, nb.index.data());
+        for (std::size_t q = 0; q < m; ++q) {
+          const std::uint32_t b = nb.index[q];
           const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (!(r2 < h2) || b == a) continue;
+          const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
           const double F = s.vol[b] * kernel.gradient_factor_nonzero(std::sqrt(r2));
           const double u[3] = {vx[b] - vx[a], vy[b] - vy[a], vz[b] - vz[a]}, g[3] = {F * dx, F * dy, F * dz};
           for (int i = 0; i < 3; ++i)
@@ -166,6 +247,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   if (ArtificialStress)
     for (auto& c : s.R) c.resize(n);
   s.vol.resize(n), s.bulk_speed.resize(n), s.shear_modulus.resize(n), s.long_speed.resize(n);
+  s.stress_scale.resize(n);
   out.resize(n, Xsph);
 
 #pragma omp parallel for schedule(static)
@@ -173,15 +255,20 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     const double rho = p.density[a];
     const auto st = law.evaluate(rho, p.phi0[a]);
     const double inv_rho2 = 1.0 / (rho * rho);
-    const double* S[6] = {&p.stress[0][a], &p.stress[1][a], &p.stress[2][a],
-                          &p.stress[3][a], &p.stress[4][a], &p.stress[5][a]};
+    double S[6];
+    for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
+    // The rates see S within the yield surface, as they see p on the branch
+    // of Eq. 9, when the scheme asks for it (SphParams::yield_limited_rates).
+    const double f = sp.yield_limited_rates ? law.yield_factor(rho, S) : 1.0;
+    s.stress_scale[a] = f;
+    for (double& c : S) c *= f;
     // sigma = -p I + S (Eq. 3), stored as sigma / rho^2.
-    s.P[XX][a] = (*S[XX] - st.pressure) * inv_rho2;
-    s.P[YY][a] = (*S[YY] - st.pressure) * inv_rho2;
-    s.P[ZZ][a] = (*S[ZZ] - st.pressure) * inv_rho2;
-    s.P[XY][a] = *S[XY] * inv_rho2;
-    s.P[XZ][a] = *S[XZ] * inv_rho2;
-    s.P[YZ][a] = *S[YZ] * inv_rho2;
+    s.P[XX][a] = (S[XX] - st.pressure) * inv_rho2;
+    s.P[YY][a] = (S[YY] - st.pressure) * inv_rho2;
+    s.P[ZZ][a] = (S[ZZ] - st.pressure) * inv_rho2;
+    s.P[XY][a] = S[XY] * inv_rho2;
+    s.P[XZ][a] = S[XZ] * inv_rho2;
+    s.P[YZ][a] = S[YZ] * inv_rho2;
     s.vol[a] = p.mass[a] / rho;
     s.bulk_speed[a] = st.bulk_speed;
     s.long_speed[a] = st.long_speed;
@@ -211,35 +298,21 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
 
 #pragma omp parallel reduction(+ : interactions)
   {
-    std::vector<std::uint32_t> cand;
-    NeighbourBuffer nb;
-    cand.reserve(2048);
+    CandidateBuffer cb;
+    NeighbourList nb;
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
-      gather_candidates(grid, c, reach, cand);
-      nb.reserve(cand.size());
+      cb.load(grid, c, reach, x, y, z);
+      nb.reserve(cb.size);
       for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
         const std::uint32_t a = order[k];
         const double xa = x[a], ya = y[a], za = z[a];
         const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
-        // Pass 1: gather the neighbours within the support into contiguous
-        // buffers, so that pass 2 runs on unit-stride data in SIMD lanes.
-        std::size_t m = 0;
-        for (std::uint32_t b : cand) {
-          const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (!(r2 < h2) || b == a) continue;
-          nb.dx[m] = dx, nb.dy[m] = dy, nb.dz[m] = dz, nb.r2[m] = r2;
-          nb.ux[m] = vxa - vx[b], nb.uy[m] = vya - vy[b], nb.uz[m] = vza - vz[b];
-          nb.vol[m] = s.vol[b], nb.mass[m] = p.mass[b], nb.rho[m] = p.density[b], nb.c[m] = s.bulk_speed[b];
-          if (Switch) nb.sw[m] = s.av_switch[b];
-          for (int q = 0; q < 6; ++q) nb.P[q][m] = s.P[q][b];
-          if (ArtificialStress)
-            for (int q = 0; q < 6; ++q) nb.R[q][m] = s.R[q][b];
-          ++m;
-        }
+        // Pass 1: select the neighbours within the support, branch-free.
+        const std::size_t m = cb.select(a, xa, ya, za, h2, x, y, z, nb.index.data());
         interactions += m;
-        // Pass 2: the physics, branch-free.
+        // Pass 2: the physics, branch-free, in SIMD lanes; the neighbours'
+        // values are gathered straight from the particle arrays.
         const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
                      Pa5 = s.P[5][a];
         double Ra[6] = {0, 0, 0, 0, 0, 0};
@@ -247,72 +320,69 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           for (int q = 0; q < 6; ++q) Ra[q] = s.R[q][a];
         const double ca = s.bulk_speed[a];
         const double swa = Switch ? s.av_switch[a] : 1.0;
-        const double* __restrict bsw = nb.sw.data();
+        const std::int32_t* __restrict bidx = reinterpret_cast<const std::int32_t*>(nb.index.data());
         double G0 = 0, G1 = 0, G2 = 0, G3 = 0, G4 = 0, G5 = 0, G6 = 0, G7 = 0, G8 = 0;  // dv_i/dx_j
         double ax = 0, ay = 0, az = 0, mu_max = 0, wx = 0, wy = 0, wz = 0;
         double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;  // M_a (symmetric: xx xy xz yy yz zz)
         double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
-        const double* __restrict bdx = nb.dx.data();
-        const double* __restrict bdy = nb.dy.data();
-        const double* __restrict bdz = nb.dz.data();
-        const double* __restrict br2 = nb.r2.data();
-        const double* __restrict bux = nb.ux.data();
-        const double* __restrict buy = nb.uy.data();
-        const double* __restrict buz = nb.uz.data();
-        const double* __restrict bvol = nb.vol.data();
-        const double* __restrict bm = nb.mass.data();
-        const double* __restrict brho = nb.rho.data();
-        const double* __restrict bc = nb.c.data();
-        const double* __restrict bP0 = nb.P[0].data();
-        const double* __restrict bP1 = nb.P[1].data();
-        const double* __restrict bP2 = nb.P[2].data();
-        const double* __restrict bP3 = nb.P[3].data();
-        const double* __restrict bP4 = nb.P[4].data();
-        const double* __restrict bP5 = nb.P[5].data();
-#pragma omp simd reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
+        const double* __restrict vol = s.vol.data();
+        const double* __restrict mass = p.mass.data();
+        const double* __restrict rho = p.density.data();
+        const double* __restrict c_bulk = s.bulk_speed.data();
+        const double* __restrict P0 = s.P[0].data();
+        const double* __restrict P1 = s.P[1].data();
+        const double* __restrict P2 = s.P[2].data();
+        const double* __restrict P3 = s.P[3].data();
+        const double* __restrict P4 = s.P[4].data();
+        const double* __restrict P5 = s.P[5].data();
+#pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
                                 div_mass) reduction(max : mu_max)
         for (std::size_t q = 0; q < m; ++q) {
-          const double r = std::sqrt(br2[q]);
+          const std::int32_t b = bidx[q];
+          const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
+          // the same r^2 as the selection's
+          const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+          const double r = std::sqrt(r2);
           const double F = kernel.gradient_factor_nonzero(r);
-          const double gx = F * bdx[q], gy = F * bdy[q], gz = F * bdz[q];  // grad_a W_ab
-          const double ux = bux[q], uy = buy[q], uz = buz[q];              // v_ab
-          const double Vb = bvol[q];
+          const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
+          const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
+          const double Vb = vol[b];
           // (v_b - v_a) (x) grad W = -v_ab (x) grad W
           G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
           G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
           G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
           if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
             const double VF = -Vb * F;
-            M0 += VF * bdx[q] * bdx[q], M1 += VF * bdx[q] * bdy[q], M2 += VF * bdx[q] * bdz[q];
-            M3 += VF * bdy[q] * bdy[q], M4 += VF * bdy[q] * bdz[q], M5 += VF * bdz[q] * bdz[q];
+            M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
+            M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
           }
-          if (MassContinuity) div_mass += bm[q] * (ux * gx + uy * gy + uz * gz);
-          double Txx = Pa0 + bP0[q], Txy = Pa1 + bP1[q], Txz = Pa2 + bP2[q];
-          double Tyy = Pa3 + bP3[q], Tyz = Pa4 + bP4[q], Tzz = Pa5 + bP5[q];
+          if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
+          double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
+          double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
           if (ArtificialStress) {
             const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
-            Txx += fn * (Ra[XX] + nb.R[XX][q]), Txy += fn * (Ra[XY] + nb.R[XY][q]);
-            Txz += fn * (Ra[XZ] + nb.R[XZ][q]), Tyy += fn * (Ra[YY] + nb.R[YY][q]);
-            Tyz += fn * (Ra[YZ] + nb.R[YZ][q]), Tzz += fn * (Ra[ZZ] + nb.R[ZZ][q]);
+            Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
+            Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
+            Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
           }
           if (Viscosity) {
             // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
             // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
-            const double vdotx = ux * bdx[q] + uy * bdy[q] + uz * bdz[q];
-            const double mu = h * std::min(vdotx, 0.0) / (br2[q] + eta2);
-            const double c_ab = 0.5 * (ca + bc[q]);
-            const double rho_ab = 0.5 * (rho_a + brho[q]);
+            const double vdotx = ux * dx + uy * dy + uz * dz;
+            const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
+            const double c_ab = 0.5 * (ca + c_bulk[b]);
+            const double rho_ab = 0.5 * (rho_a + rho[b]);
             double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
-            if (Switch) Pi *= 0.5 * (swa + bsw[q]);
+            if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
             Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
             mu_max = std::max(mu_max, -mu);
           }
-          const double mb = bm[q];
+          const double mb = mass[b];
           ax += mb * (Txx * gx + Txy * gy + Txz * gz);
           ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
           az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
           if (Xsph) {
-            const double w = mb / (0.5 * (rho_a + brho[q])) * kernel.value_nonzero(r);
+            const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
             wx -= w * ux, wy -= w * uy, wz -= w * uz;
           }
         }
@@ -327,8 +397,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
         const double Dxx = G[0] - tr3, Dyy = G[4] - tr3, Dzz = G[8] - tr3;
         const double Dxy = 0.5 * (G[1] + G[3]), Dxz = 0.5 * (G[2] + G[6]), Dyz = 0.5 * (G[5] + G[7]);
         const double Wxy = 0.5 * (G[1] - G[3]), Wxz = 0.5 * (G[2] - G[6]), Wyz = 0.5 * (G[5] - G[7]);
-        const double Sxx = p.stress[XX][a], Sxy = p.stress[XY][a], Sxz = p.stress[XZ][a];
-        const double Syy = p.stress[YY][a], Syz = p.stress[YZ][a], Szz = p.stress[ZZ][a];
+        const double fa = s.stress_scale[a];  // the S the rates see
+        const double Sxx = fa * p.stress[XX][a], Sxy = fa * p.stress[XY][a], Sxz = fa * p.stress[XZ][a];
+        const double Syy = fa * p.stress[YY][a], Syz = fa * p.stress[YZ][a], Szz = fa * p.stress[ZZ][a];
         const double two_mu = 2.0 * s.shear_modulus[a];
         // (W S - S W)_ij with W antisymmetric: W_yx = -W_xy etc.
         out.dS[XX][a] = two_mu * Dxx + 2.0 * (Wxy * Sxy + Wxz * Sxz);

@@ -2,24 +2,59 @@
 # Benchmarks (docs/performance.md): collide's force evaluation and step on the
 # paper scene (290,000 particles), on 1 and 2 threads, and on the half- and
 # quarter-resolution scenes; the raw numbers go to docs/bench/*.txt.
-#   make bench            (a few minutes; run it on an otherwise idle machine)
+#   make bench            (about ten minutes; run it on an otherwise idle machine)
+#
+# docs/bench/step.md sets, in one run on the paper scene and two threads, the
+# step of the baseline collide (BENCH_BASELINE: Heun's two force evaluations
+# and the pair loop before the leapfrog; built from that commit into
+# build/baseline/) beside today's, with Heun and with the leapfrog, and the
+# plain gather micro-kernel of the same pair physics (bench/pairkernel.cpp).
 # ==============================================================================
 
-BENCH_DIR   := $(DOCS)/bench
-BENCH_STEPS ?= 3
+BENCH_DIR      := $(DOCS)/bench
+BENCH_STEPS    ?= 3
+BENCH_BASELINE ?= 3406b4c
+BENCH_BASE_DIR := $(ROOT)/build/baseline/$(BENCH_BASELINE)
 BENCH_FILES := $(BENCH_DIR)/sphbench_full_t1.txt $(BENCH_DIR)/sphbench_full_t2.txt \
                $(BENCH_DIR)/sphbench_half_t2.txt $(BENCH_DIR)/sphbench_quarter_t2.txt
 
 .PHONY: bench
-bench: $(BENCH_FILES)
+bench: $(BENCH_FILES) $(BENCH_DIR)/step.md
 	@cat $^
+
+# The header of a raw benchmark file: the command, the date, the load.
+bench_head = echo "command	$(1)"; echo "date	$$(date -u +%Y-%m-%dT%H:%M:%SZ)"; \
+             echo "load_average	$$(cut -d' ' -f1-3 /proc/loadavg)"
 
 $(BENCH_DIR)/sphbench_%.txt: $(BIN)/sphbench scenes/paper.toml
 	@mkdir -p $(@D)
 	$(eval parts := $(subst _, ,$*))
 	$(eval res := $(word 1,$(parts)))
 	$(eval thr := $(patsubst t%,%,$(word 2,$(parts))))
-	{ echo "command	OMP_NUM_THREADS=$(thr) bin/sphbench --config pipelines/scenes/paper.toml $(res_set_$(res)) --steps $(BENCH_STEPS)"; \
-	  echo "date	$$(date -u +%Y-%m-%dT%H:%M:%SZ)"; echo "load_average	$$(cut -d' ' -f1-3 /proc/loadavg)"; \
+	{ $(call bench_head,OMP_NUM_THREADS=$(thr) bin/sphbench --config pipelines/scenes/paper.toml $(res_set_$(res)) --steps $(BENCH_STEPS)); \
 	  OMP_NUM_THREADS=$(thr) $(BIN)/sphbench --config scenes/paper.toml $(res_set_$(res)) --steps $(BENCH_STEPS); } > $@.part
+	mv $@.part $@
+
+# The baseline sphbench, built from its commit's own sources.
+$(BENCH_BASE_DIR)/bin/sphbench:
+	rm -rf $(BENCH_BASE_DIR) && mkdir -p $(BENCH_BASE_DIR)
+	git -C $(ROOT) archive $(BENCH_BASELINE) | tar -x -C $(BENCH_BASE_DIR)
+	$(MAKE) -C $(BENCH_BASE_DIR) bin/sphbench
+
+$(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
+	@mkdir -p $(@D)
+	$(CXX) -O3 -march=native -fopenmp -std=c++17 $< -o $@
+
+# One run, back to back on the same machine: baseline, Heun, leapfrog, kernel.
+$(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench $(ROOT)/build/bench/pairkernel scenes/paper.toml
+	@mkdir -p $(@D)
+	{ $(call bench_head,make bench (baseline $(BENCH_BASELINE), 2 threads)); \
+	  echo "== baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  echo "== heun"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set integrator.scheme=heun; \
+	  echo "== leapfrog"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; } > $@.part
+	mv $@.part $@
+
+$(BENCH_DIR)/step.md: $(BENCH_DIR)/step_raw.txt bench/compare.py
+	$(PY) bench/compare.py --baseline $(BENCH_BASELINE) $< > $@.part
 	mv $@.part $@

@@ -22,20 +22,24 @@ th_lo_half    := 14
 th_hi_half    := 26
 th_lo_full    := 10
 th_hi_full    := 24
-# Variants: the scene overrides of each candidate of docs/outcome.md.
+# Variants: the scene overrides of each candidate of docs/outcome.md. The
+# candidates were screened on the former default, Heun's scheme, and keep it
+# (TH_HEUN), so that each differs from the heun row by its own change only.
+TH_HEUN := --set integrator.scheme=heun
 th_set_default      :=
-th_set_avclassical  := --set sph.alpha=0.5 --set sph.beta=0.5
-th_set_av0.1        := --set sph.alpha=0.1 --set sph.beta=0.1
-th_set_sqrtlimiter  := --set material.yield_limiter=sqrt
-th_set_stageplastic := --set integrator.plastic_update=stage
-th_set_gradcorr     := --set sph.gradient_correction=velocity
-th_set_masscont     := --set sph.continuity=mass
-th_set_h2.5dx       := --h-over-dx 2.5
-th_set_h5dx         := --h-over-dx 5
-th_set_balsara      := --set sph.av_switch=balsara
-th_set_av0.25       := --set sph.alpha=0.25 --set sph.beta=0.25
-th_set_avcl+balsara := --set sph.alpha=0.5 --set sph.beta=0.5 --set sph.av_switch=balsara
-th_set_tangent      := --set sph.av_sound_speed=tangent
+th_set_heun         := $(TH_HEUN)
+th_set_avclassical  := $(TH_HEUN) --set sph.alpha=0.5 --set sph.beta=0.5
+th_set_av0.1        := $(TH_HEUN) --set sph.alpha=0.1 --set sph.beta=0.1
+th_set_sqrtlimiter  := $(TH_HEUN) --set material.yield_limiter=sqrt
+th_set_stageplastic := $(TH_HEUN) --set integrator.plastic_update=stage
+th_set_gradcorr     := $(TH_HEUN) --set sph.gradient_correction=velocity
+th_set_masscont     := $(TH_HEUN) --set sph.continuity=mass
+th_set_h2.5dx       := $(TH_HEUN) --h-over-dx 2.5
+th_set_h5dx         := $(TH_HEUN) --h-over-dx 5
+th_set_balsara      := $(TH_HEUN) --set sph.av_switch=balsara
+th_set_av0.25       := $(TH_HEUN) --set sph.alpha=0.25 --set sph.beta=0.25
+th_set_avcl+balsara := $(TH_HEUN) --set sph.alpha=0.5 --set sph.beta=0.5 --set sph.av_switch=balsara
+th_set_tangent      := $(TH_HEUN) --set sph.av_sound_speed=tangent
 # A half-resolution row bracketed between 10 and 20 m/s on a 5 m/s grid (12.5 m/s run besides).
 th_args_half_s0_av0.1  := --lo 10 --hi 20 --tol 5
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
@@ -44,8 +48,8 @@ th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 # The rows of the default model (the issue's contract: four columns), and
 # every row with its variant label and each run beside it.
 TH_DEFAULT    ?= quarter_s0_default half_s0_default
-TH_CANDIDATES ?= $(foreach v,default avclassical balsara av0.25 av0.1 avcl+balsara tangent h2.5dx sqrtlimiter masscont gradcorr,quarter_s0_$(v)) \
-                 half_s0_av0.1
+TH_CANDIDATES ?= $(foreach v,default heun avclassical balsara av0.25 av0.1 avcl+balsara tangent h2.5dx sqrtlimiter masscont gradcorr,quarter_s0_$(v)) \
+                 half_s0_heun half_s0_av0.1
 
 .PHONY: threshold
 threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.csv $(DOCS)/outcome/threshold_runs.csv \

@@ -8,6 +8,7 @@
 
 #include "cell_grid.hpp"
 #include "error.hpp"
+#include "h5.hpp"
 #include "integrator.hpp"
 #include "particle_io.hpp"
 #include "run.hpp"
@@ -78,6 +79,27 @@ std::string trajectory_parameters(const std::string& toml) {
   return out;
 }
 
+// The units of a carried rate, by its name (Integrator::carried()).
+std::string rate_units(const std::string& name) {
+  if (name.rfind("dvel", 0) == 0) return "m/s^2";
+  if (name.rfind("dpos", 0) == 0 || name == "signal") return "m/s";
+  if (name == "drho") return "kg/m^3/s";
+  return "Pa/s";
+}
+
+// The leapfrog's carried rates in a checkpoint (/integrator), if any.
+std::vector<std::pair<std::string, std::vector<double>>> read_carried_rates(const std::string& path) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  h5::Handle f = h5::open_read(path);
+  if (!h5::exists(f, "/integrator")) return out;
+  h5::Handle g = h5::open_group(f, "/integrator", path);
+  for (const auto& name : h5::members(g)) {
+    out.push_back({name, {}});
+    h5::read(g, name, out.back().second, path);
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +120,7 @@ int main(int argc, char** argv) {
     const std::string parameters = scene.to_toml();
     RunState state;
     state.next_census = pf.time;
+    std::vector<std::pair<std::string, std::vector<double>>> carried;
     const std::string ckpt = Simulation::checkpoint_path(t.output());
     if (resume && fs::exists(ckpt)) {
       ParticleFile c = read_particle_file(ckpt);
@@ -106,6 +129,7 @@ int main(int argc, char** argv) {
       if (c.particles.size() != pf.particles.size())
         throw Error("the checkpoint holds another number of particles than the input", ckpt);
       state = read_run_state(ckpt);
+      carried = read_carried_rates(ckpt);
       pf.particles = std::move(c.particles);
       pf.time = c.time, pf.step = c.step;
       t.info("resuming from " + ckpt + " at t = " + std::to_string(pf.time) + " s, step " + std::to_string(pf.step));
@@ -119,6 +143,8 @@ int main(int argc, char** argv) {
 
     IntegratorParams ip = IntegratorParams::from(scene);
     Integrator integrator(make_solver(scene, pf.lattice_spacing), ip);
+    if (!carried.empty() && !integrator.restore_carried(carried, pf.particles.size()))
+      throw Error("the checkpoint's /integrator rates do not fit this scene; remove it to start over", ckpt);
     const std::string physics = integrator.solver().describe();
     t.info("physics: " + physics + "; " + std::to_string(pf.particles.size()) + " particles, h = " +
            std::to_string(h) + " m, t_end = " + std::to_string(rp.t_end) + " s");
@@ -130,7 +156,14 @@ int main(int argc, char** argv) {
       ParticleFile out = f;
       out.provenance = history;
       out.provenance.push_back(t.provenance());
-      write_particle_file(path, out, [&](hid_t file) { write_run_state(file, s, physics); });
+      write_particle_file(path, out, [&](hid_t file) {
+        write_run_state(file, s, physics);
+        // A checkpoint also carries the leapfrog's rates (integrator.hpp).
+        if (path == ckpt && !integrator.carried().empty()) {
+          h5::Handle g = h5::create_group(file, "integrator");
+          for (const auto& [name, v] : integrator.carried()) h5::write(g, name, *v, rate_units(name));
+        }
+      });
     };
     Simulation sim(pf, integrator, rp, state, writer, t.output());
     RunState final_state = sim.run();

@@ -58,15 +58,15 @@ PY
 
 @test "SIGINT writes a checkpoint that --resume continues" {
   make_input
-  collide in.h5 -o whole.h5 --quiet --set run.t_end=0.02
-  collide in.h5 -o part.h5 --quiet --set run.t_end=0.02 &
+  collide in.h5 -o whole.h5 --quiet --set run.t_end=0.1
+  collide in.h5 -o part.h5 --quiet --set run.t_end=0.1 &
   pid=$!
-  sleep 0.5
-  kill -INT $pid
+  sleep 0.4
+  kill -INT $pid 2>/dev/null || true  # the run may have ended already
   wait $pid || true
   if [ -f part.h5 ]; then skip "the run ended before the signal"; fi
   assert_file_exists part.checkpoint.h5
-  collide in.h5 -o part.h5 --quiet --set run.t_end=0.02 --resume
+  collide in.h5 -o part.h5 --quiet --set run.t_end=0.1 --resume
   run h5diff whole.h5 part.h5 /particles
   assert_success
 }
@@ -166,6 +166,31 @@ assert 0.0059 < t < 0.0101, t
 assert f["run"].attrs["stop_reason"].startswith("settled"), f["run"].attrs["stop_reason"]
 n = f["census/n_fragments"][:]
 assert (n == 2).all(), n
+PY
+  assert_success
+}
+
+@test "the leapfrog (default) and Heun's scheme: one and two force evaluations a step, the same trajectory to the time error" {
+  make_input
+  collide in.h5 -o leap.h5 --quiet
+  collide in.h5 -o heun.h5 --quiet --set integrator.scheme=heun
+  run $PY - <<'PY'
+import h5py, numpy as np
+a, b, g = h5py.File("leap.h5"), h5py.File("heun.h5"), h5py.File("in.h5")
+assert a.attrs["step"] == b.attrs["step"], (a.attrs["step"], b.attrs["step"])
+steps = a.attrs["step"]
+# One evaluation a step plus the first; Heun two a step.
+ia, ib = a["run"].attrs["interactions"], b["run"].attrs["interactions"]
+assert abs(ia / ib - (steps + 1) / (2 * steps)) < 0.05, (ia, ib, steps)
+def by_id(f):
+    return f["particles/position"][:][np.argsort(f["particles/id"][:])]
+xa, xb, x0 = by_id(a), by_id(b), by_id(g)
+moved = np.sqrt(((xa - x0) ** 2).sum(1)).mean()
+diff = np.sqrt(((xa - xb) ** 2).sum(1)).mean()
+print(steps, ia, ib, moved, diff)
+# Both second-order schemes at the same step: the same trajectory to well
+# under 1 % of the displacement (about 0.4 % here: the time error).
+assert 0 < diff < 1e-2 * moved, (diff, moved)
 PY
   assert_success
 }

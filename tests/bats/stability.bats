@@ -119,8 +119,8 @@ dt_max() { $PY -c 'import h5py,sys; print(h5py.File(sys.argv[1])["log/dt"][1:].m
     --set sph.smoothing_length=0.1 --set lattice.velocity_noise=0.01 -o in.h5 --quiet
   collide in.h5 -o out.h5 "${RUN[@]}" --set run.t_end=0.005
   check out.h5 --name h0.1
-  # two rate evaluations a step, N (N - 1) pairs each
-  run $PY -c 'import h5py; f=h5py.File("out.h5"); n=len(f["particles/id"]); s=f.attrs["step"]; i=f["run"].attrs["interactions"]; print(n,s,i); assert i == 2*s*n*(n-1)'
+  # the leapfrog: one rate evaluation a step and one before the first, N (N - 1) pairs each
+  run $PY -c 'import h5py; f=h5py.File("out.h5"); n=len(f["particles/id"]); s=f.attrs["step"]; i=f["run"].attrs["interactions"]; print(n,s,i); assert i == (s+1)*n*(n-1)'
   assert_success
 }
 

@@ -121,3 +121,39 @@ TEST(CellGrid, OrderIsAPermutationAndCellsAreCompact) {
     }
   EXPECT_EQ(grid.cell_of(-50, -50, -50), -1);
 }
+
+TEST(CellGrid, RunsCoverTheBlockInTheSameOrder) {
+  // for_each_neighbour_run merges cells adjacent along z; it must yield the
+  // particles of for_each_neighbour_cell, in the same order, also across the
+  // wrap of the keys at negative coordinates and with holes in the block.
+  Rng rng(5, 2);
+  Points x;
+  cloud(x, rng, 3000, {0.0, 0.0, 0.0}, 0.12);  // straddles cell index 0
+  cloud(x, rng, 40, {0.3, 0.3, 0.3}, 0.05);   // sparse: many empty cells
+  CellGrid grid;
+  grid.build(x, 0.01);
+  for (std::size_t c = 0; c < grid.cells(); ++c) {
+    std::vector<std::uint32_t> by_cell, by_run;
+    grid.for_each_neighbour_cell(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
+      for (std::uint32_t t = b0; t < b1; ++t) by_cell.push_back(t);
+    });
+    grid.for_each_neighbour_run(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
+      for (std::uint32_t t = b0; t < b1; ++t) by_run.push_back(t);
+    });
+    ASSERT_EQ(by_run, by_cell) << "cell " << c;
+  }
+}
+
+TEST(CellGrid, SortedOnlyWhenTheArraysAreInCellOrder) {
+  Rng rng(7, 1);
+  Points x;
+  cloud(x, rng, 500, {0, 0, 0}, 0.1);
+  CellGrid grid;
+  grid.build(x, 0.01);
+  EXPECT_FALSE(grid.sorted());
+  Points y = x;
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t i = 0; i < x[0].size(); ++i) y[d][i] = x[d][grid.order()[i]];
+  grid.build(y, 0.01);
+  EXPECT_TRUE(grid.sorted());
+}

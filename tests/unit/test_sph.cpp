@@ -202,3 +202,76 @@ TEST(SphRates, MassContinuityAgreesWithVolumeFormOnUniformDensity) {
   for (std::size_t a = 0; a < p.size(); ++a) diff = std::max(diff, std::abs(mass.drho[a] - vol.drho[a]));
   EXPECT_GT(diff, 1.0);
 }
+
+TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
+  // The branch-free (and, with AVX-512, vector) selection keeps exactly the
+  // candidates b != a with r^2 < h^2, in candidate order, for runs whose
+  // lengths are and are not multiples of the vector width; with the arrays
+  // in cell order (candidates read in place) and not (copied).
+  Rng rng(11);
+  Particles p = lattice_block(9);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) p.pos[d][a] += 0.3 * kDx * (rng.uniform() - 0.5);
+  for (int sorted = 0; sorted < 2; ++sorted) {
+    CellGrid grid;
+    grid.build(p.pos, kH / 2);
+    if (sorted) {
+      p.permute(grid.order());
+      grid.build(p.pos, kH / 2);
+    }
+    ASSERT_EQ(grid.sorted(), bool(sorted));
+    CandidateBuffer cb;
+    NeighbourList nb;
+    std::size_t total = 0;
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+      cb.load(grid, c, 2, p.pos[0], p.pos[1], p.pos[2]);
+      nb.reserve(cb.size);
+      std::vector<std::uint32_t> cand;
+      grid.for_each_neighbour_cell(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
+        for (std::uint32_t t = b0; t < b1; ++t) cand.push_back(grid.order()[t]);
+      });
+      ASSERT_EQ(cb.size, cand.size());
+      for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
+        const std::uint32_t a = grid.order()[k];
+        std::vector<std::uint32_t> want;
+        for (std::uint32_t b : cand) {
+          const double dx = p.pos[0][a] - p.pos[0][b], dy = p.pos[1][a] - p.pos[1][b], dz = p.pos[2][a] - p.pos[2][b];
+          if (b != a && std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
+        }
+        const std::size_t m = cb.select(a, p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
+                                        p.pos[2], nb.index.data());
+        ASSERT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
+        total += m;
+      }
+    }
+    EXPECT_GT(total, 100 * p.size());  // about 230 neighbours inside
+  }
+}
+
+TEST(SphRates, SameBitsInAnyParticleOrder) {
+  // The rates of a shuffled set equal those of the same set in cell order,
+  // bit for bit (the sorted and the unsorted path gather the same
+  // neighbours in the same order).
+  Particles p = lattice_block(8);
+  Rng rng(13);
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    for (int d = 0; d < 3; ++d) p.pos[d][a] += 0.2 * kDx * (rng.uniform() - 0.5), p.vel[d][a] = rng.uniform() - 0.5;
+    for (int c = 0; c < 6; ++c) p.stress[c][a] = 100 * (rng.uniform() - 0.5);
+  }
+  std::vector<std::uint32_t> shuffle(p.size());
+  for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = std::uint32_t((i * 7919) % shuffle.size());
+  p.permute(shuffle);
+  Rates unsorted = elastic_rates(p, 1.0);
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  ASSERT_FALSE(grid.sorted());
+  Particles q = p;
+  q.permute(grid.order());
+  Rates sorted = elastic_rates(q, 1.0);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::uint32_t a = grid.order()[i];
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(sorted.dvel[d][i], unsorted.dvel[d][a]);
+    ASSERT_EQ(sorted.drho[i], unsorted.drho[a]);
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(sorted.dS[c][i], unsorted.dS[c][a]);
+  }
+}
