@@ -56,9 +56,10 @@ ACC_COLL_DX  := 15.6e-3 13e-3 10.4e-3 7.8e-3
 ACC_COLL_TDX := 15.6e-3
 ACC_COLL_T   := 0.04
 
-# the same collision with Heun's scheme, the former default: its time-step
-# ladder only, against the leapfrog's at equal cost
-ACC_SCENES := wave compaction rings spin spin0 collision collisionheun
+# the same collision with Heun's scheme, the former default, and with the
+# square-root limiter (a radial return onto the yield surface): their
+# time-step ladders only, against the leapfrog's
+ACC_SCENES := wave compaction rings spin spin0 collision collisionheun collisionsqrt
 ACC_PAIRS_wave       := $(call acc_pairs2,$(ACC_WAVE_DX),$(ACC_WAVE_TDX),$(ACC_WAVE_FS2))
 ACC_PAIRS_compaction := $(call acc_pairs,$(ACC_COMP_DX),$(ACC_COMP_TDX))
 ACC_PAIRS_rings      := $(call acc_pairs,$(ACC_RINGS_DX),$(ACC_RINGS_TDX))
@@ -66,6 +67,7 @@ ACC_PAIRS_spin       := $(call acc_pairs,$(ACC_SPIN_DX),$(ACC_SPIN_TDX))
 ACC_PAIRS_spin0      := $(foreach f,$(ACC_FACTORS),$(ACC_SPIN_TDX)_$(f))
 ACC_PAIRS_collision  := $(call acc_pairs,$(ACC_COLL_DX),$(ACC_COLL_TDX))
 ACC_PAIRS_collisionheun := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
+ACC_PAIRS_collisionsqrt := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
 ACC_JSON := $(foreach s,$(ACC_SCENES),$(foreach p,$(ACC_PAIRS_$(s)),$(ACC_DIR)/$(s)_$(p).json))
 
 ACC_FIGS := $(filter-out %_spin0.png,$(ACC_SCENES:%=$(DOCS)/figures/accuracy_%.png)) $(DOCS)/figures/accuracy_spin0.png
@@ -152,15 +154,19 @@ $(ACC_DIR)/collision_$(1)_$(2).json: $(ACC_DIR)/collision_$(1)_$(2)_out.h5 $(ACC
 endef
 $(foreach p,$(ACC_PAIRS_collision),$(eval $(call ACC_COLL,$(call acc_dx,$(p)),$(call acc_fac,$(p)))))
 
-define ACC_COLL_HEUN
-$(ACC_DIR)/collisionheun_$(1)_$(2)_out.h5: $(ACC_DIR)/collision_$(1)_in.h5 | $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
-	OMP_NUM_THREADS=$(ACC_THREADS) $(BIN)/collide --force --quiet $$< -o $$@ $(call acc_f,$(2)) --set run.t_end=$(ACC_COLL_T) \
-	  --set integrator.scheme=heun > /dev/null
-	$(BIN)/fof --force --quiet $$@ -o $(ACC_DIR)/collisionheun_$(1)_$(2)_fof.h5
-	$(BIN)/fourpop --force --quiet $(ACC_DIR)/collisionheun_$(1)_$(2)_fof.h5 -o $(ACC_DIR)/collisionheun_$(1)_$(2)_fourpop.h5 > /dev/null
+# $(1) variant scene, $(2) dx, $(3) factor, $(4) its collide options
+define ACC_COLL_VARIANT
+$(ACC_DIR)/$(1)_$(2)_$(3)_out.h5: $(ACC_DIR)/collision_$(2)_in.h5 | $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
+	OMP_NUM_THREADS=$(ACC_THREADS) $(BIN)/collide --force --quiet $$< -o $$@ $(call acc_f,$(3)) --set run.t_end=$(ACC_COLL_T) \
+	  $(4) > /dev/null
+	$(BIN)/fof --force --quiet $$@ -o $(ACC_DIR)/$(1)_$(2)_$(3)_fof.h5
+	$(BIN)/fourpop --force --quiet $(ACC_DIR)/$(1)_$(2)_$(3)_fof.h5 -o $(ACC_DIR)/$(1)_$(2)_$(3)_fourpop.h5 > /dev/null
 
-$(ACC_DIR)/collisionheun_$(1)_$(2).json: $(ACC_DIR)/collisionheun_$(1)_$(2)_out.h5 $(ACC)/accuracy.py
-	$(APY) measure collisionheun $$< --input $(ACC_DIR)/collision_$(1)_in.h5 \
-	  --fourpop $(ACC_DIR)/collisionheun_$(1)_$(2)_fourpop.h5 --json $$@
+$(ACC_DIR)/$(1)_$(2)_$(3).json: $(ACC_DIR)/$(1)_$(2)_$(3)_out.h5 $(ACC)/accuracy.py
+	$(APY) measure $(1) $$< --input $(ACC_DIR)/collision_$(2)_in.h5 \
+	  --fourpop $(ACC_DIR)/$(1)_$(2)_$(3)_fourpop.h5 --json $$@
 endef
-$(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_HEUN,$(call acc_dx,$(p)),$(call acc_fac,$(p)))))
+$(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_VARIANT,collisionheun,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
+  --set integrator.scheme=heun)))
+$(foreach p,$(ACC_PAIRS_collisionsqrt),$(eval $(call ACC_COLL_VARIANT,collisionsqrt,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
+  --set material.yield_limiter=sqrt)))

@@ -10,8 +10,9 @@ Subcommands:
   report --runs DIR -o MD           fits, tables and figures from the JSON rows
   fit X Y                           slope of log Y against log X (prints it)
 
-SCENE is wave, compaction, rings, spin, spin0, collision or collisionheun (the
-collision run with integrator.scheme = heun). In a scene's rows, the
+SCENE is wave, compaction, rings, spin, spin0, collision, collisionheun (the
+collision run with integrator.scheme = heun) or collisionsqrt (with
+material.yield_limiter = sqrt). In a scene's rows, the
 resolution ladder is the set of runs that share the time-step factor used at
 the most resolutions, the time-step ladder the set that shares the dx run
 with the most factors. An error is measured against the exact answer where
@@ -173,7 +174,8 @@ def q_collision(args, out):
 
 
 MEASURE = {"wave": q_wave, "compaction": q_compaction, "rings": q_rings, "spin": q_spin, "spin0": q_spin,
-           "collision": q_collision, "collisionheun": q_collision}
+           "collision": q_collision, "collisionheun": q_collision,
+           "collisionsqrt": q_collision}
 
 
 def cmd_measure(args):
@@ -202,15 +204,18 @@ PRIMARY = {"wave": ("speed", "P-wave speed", True), "compaction": ("phi_over_nom
            "spin": ("L_drift", "L_z(t_end)/L_z(0) - 1", False),
            "spin0": ("L_drift", "L_z(t_end)/L_z(0) - 1, shear modulus 0", False),
            "collision": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
-           "collisionheun": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
+           "collisionheun": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
+           "collisionsqrt": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
 SECONDARY = {"wave": [], "compaction": [("phi_centre", False), ("axial_stress", True), ("p_over_Sigma_minus_1", False)],
              "rings": [("v_rel_final", True)], "spin": [("E_kin_ratio", False)], "spin0": [("E_kin_ratio", False)],
              "collision": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
-             "collisionheun": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
+             "collisionheun": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
+             "collisionsqrt": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
 TITLES = {"wave": "Elastic P-wave speed", "compaction": "Compaction between pistons", "rings": "Rubber rings' rebound",
           "spin": "Angular momentum of a rotating sphere",
           "spin0": "The rotating sphere without shear stress (central forces)", "collision": "The paper's collision (12.5 m/s, phi_sigma 0.03)",
-          "collisionheun": "The paper's collision with Heun's scheme (integrator.scheme = heun, the former default)"}
+          "collisionheun": "The paper's collision with Heun's scheme (integrator.scheme = heun, the former default)",
+          "collisionsqrt": "The paper's collision with the square-root limiter (material.yield_limiter = sqrt)"}
 
 
 def ladders(rows):
