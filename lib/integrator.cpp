@@ -107,6 +107,7 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
   freeze_kinematic(p, k);
   r.seconds_rates += seconds_since(t0);
   r.interactions += k.interactions;
+  ++r.evaluations;
 }
 
 StepResult Integrator::step(Particles& p, double dt_limit) {

@@ -44,6 +44,7 @@ struct StepResult {
   double dt = 0;
   std::size_t yielded = 0;          // particles that yielded plastically
   std::size_t interactions = 0;     // pair interactions over the step's force evaluations
+  std::size_t evaluations = 0;      // force evaluations in the step
   double seconds_search = 0, seconds_rates = 0, seconds_update = 0;
 };
 

@@ -39,7 +39,7 @@ $(BENCH_DIR)/sphbench_%.txt: $(BIN)/sphbench scenes/paper.toml
 $(BENCH_BASE_DIR)/bin/sphbench:
 	rm -rf $(BENCH_BASE_DIR) && mkdir -p $(BENCH_BASE_DIR)
 	git -C $(ROOT) archive $(BENCH_BASELINE) | tar -x -C $(BENCH_BASE_DIR)
-	$(MAKE) -C $(BENCH_BASE_DIR) bin/sphbench
+	$(MAKE) -C $(BENCH_BASE_DIR) -j2 VERSION=$(BENCH_BASELINE) bin/sphbench
 
 $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 	@mkdir -p $(@D)

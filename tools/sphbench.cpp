@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     for (int s = 0; s < steps; ++s) {
       StepResult r = integrator.step(p, 1.0);
       total.interactions += r.interactions;
+      total.evaluations += r.evaluations;
       total.seconds_search += r.seconds_search, total.seconds_rates += r.seconds_rates;
       total.seconds_update += r.seconds_update;
       total.dt = r.dt;
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     double rss = double(ru.ru_maxrss) * 1024.0;
-    std::printf("neighbours_per_particle\t%.1f\n", double(total.interactions) / (2.0 * steps * p.size()));
+    std::printf("force_evaluations_per_step\t%.2f\n", double(total.evaluations) / steps);
+    std::printf("neighbours_per_particle\t%.1f\n", double(total.interactions) / (double(total.evaluations) * p.size()));
     std::printf("interactions_per_second\t%.4g\n", double(total.interactions) / total.seconds_rates);
     std::printf("seconds_per_step\t%.4f\n", wall / steps);
     // CPU time is what a loaded machine cannot distort much: interactions per
