@@ -53,7 +53,7 @@ th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 
 # The rows of the default model (the issue's contract: four columns), and
 # every row with its variant label and each run beside it.
-TH_DEFAULT    ?= quarter_s0_default half_s0_default
+TH_DEFAULT    ?= quarter_s0_default half_s0_default half_s0.02_default half_s0.05_default
 TH_CANDIDATES ?= $(foreach v,default heun avclassical balsara av0.25 av0.1 avcl+balsara tangent h2.5dx sqrtlimiter masscont gradcorr \
                    c0.15 c0.45 heunc0.15 heunc0.45,quarter_s0_$(v)) \
                  half_s0_heun half_s0_av0.1
