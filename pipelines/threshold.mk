@@ -46,6 +46,12 @@ th_set_c0.15        := --set integrator.courant=0.15 --set integrator.force_fact
 th_set_c0.45        := --set integrator.courant=0.45 --set integrator.force_factor=0.45
 th_set_heunc0.15    := $(TH_HEUN) --set integrator.courant=0.15 --set integrator.force_factor=0.15
 th_set_heunc0.45    := $(TH_HEUN) --set integrator.courant=0.45 --set integrator.force_factor=0.45
+# Some candidates again on the leapfrog default (lf...).
+th_set_lfavclassical := --set sph.alpha=0.5 --set sph.beta=0.5
+th_set_lfav0.25      := --set sph.alpha=0.25 --set sph.beta=0.25
+th_set_lfbalsara     := --set sph.av_switch=balsara
+th_set_lfsqrtlimiter := --set material.yield_limiter=sqrt
+th_set_lfmasscont    := --set sph.continuity=mass
 # A half-resolution row bracketed between 10 and 20 m/s on a 5 m/s grid (12.5 m/s run besides).
 th_args_half_s0_av0.1  := --lo 10 --hi 20 --tol 5
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
@@ -55,7 +61,7 @@ th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 # every row with its variant label and each run beside it.
 TH_DEFAULT    ?= quarter_s0_default half_s0_default half_s0.02_default half_s0.05_default
 TH_CANDIDATES ?= $(foreach v,default heun avclassical balsara av0.25 av0.1 avcl+balsara tangent h2.5dx sqrtlimiter masscont gradcorr \
-                   c0.15 c0.45 heunc0.15 heunc0.45,quarter_s0_$(v)) \
+                   c0.15 c0.45 heunc0.15 heunc0.45 lfavclassical lfav0.25 lfbalsara lfsqrtlimiter lfmasscont,quarter_s0_$(v)) \
                  half_s0_heun half_s0_av0.1
 
 .PHONY: threshold
