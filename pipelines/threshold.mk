@@ -62,7 +62,7 @@ th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 TH_DEFAULT    ?= quarter_s0_default half_s0_default half_s0.02_default half_s0.05_default
 TH_CANDIDATES ?= $(foreach v,default heun avclassical balsara av0.25 av0.1 avcl+balsara tangent h2.5dx sqrtlimiter masscont gradcorr \
                    c0.15 c0.45 heunc0.15 heunc0.45 lfavclassical lfav0.25 lfbalsara lfsqrtlimiter lfmasscont,quarter_s0_$(v)) \
-                 half_s0_heun half_s0_av0.1
+                 half_s0_heun half_s0_av0.1 half_s0_lfbalsara half_s0_lfavclassical
 
 .PHONY: threshold
 threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.csv $(DOCS)/outcome/threshold_runs.csv \
