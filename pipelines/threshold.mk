@@ -54,6 +54,9 @@ th_set_lfsqrtlimiter := --set material.yield_limiter=sqrt
 th_set_lfmasscont    := --set sph.continuity=mass
 # A half-resolution row bracketed between 10 and 20 m/s on a 5 m/s grid (12.5 m/s run besides).
 th_args_half_s0_av0.1  := --lo 10 --hi 20 --tol 5
+# Balsara's switch on the leapfrog fragments at 14 m/s at half resolution:
+# bracketed between 10 and 14 m/s on a 2 m/s grid.
+th_args_half_s0_lfbalsara := --lo 10 --hi 14 --tol 2
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
 th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 
