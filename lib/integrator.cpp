@@ -82,15 +82,9 @@ double seconds_since(double t0) { return omp_get_wtime() - t0; }
 }  // namespace
 
 void Integrator::permute_half_step(const std::vector<std::uint32_t>& order) {
-  auto apply = [&](std::vector<double>& v) {
-    if (v.size() != order.size()) return;
-    scratch_.resize(v.size());
-    for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = v[order[i]];
-    v.swap(scratch_);
-  };
-  for (auto& c : vh_) apply(c);
-  apply(rhoh_);
-  for (auto& c : Sh_) apply(c);
+  for (auto& c : vh_) permute_array(c, order, scratch_);
+  permute_array(rhoh_, order, scratch_);
+  for (auto& c : Sh_) permute_array(c, order, scratch_);
 }
 
 void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
@@ -115,22 +109,22 @@ StepResult Integrator::step(Particles& p, double dt_limit) {
 }
 
 namespace {
-// The arrays of a set of rates that the leapfrog carries, by name.
+// The arrays of a set of rates that the leapfrog carries, with their units.
 template <class R, class V>
-std::vector<std::pair<std::string, V*>> carried_arrays(R& k, bool xsph) {
-  std::vector<std::pair<std::string, V*>> out;
+std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph) {
+  std::vector<CarriedArray<V>> out;
   const char* axis[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], &k.dvel[d]});
+  for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], "m/s^2", &k.dvel[d]});
   if (xsph)
-    for (int d = 0; d < 3; ++d) out.push_back({std::string("dpos_") + axis[d], &k.dpos[d]});
-  out.push_back({"drho", &k.drho});
-  for (int c = 0; c < 6; ++c) out.push_back({"dS_" + std::to_string(c), &k.dS[c]});
-  out.push_back({"signal", &k.signal});
+    for (int d = 0; d < 3; ++d) out.push_back({std::string("dpos_") + axis[d], "m/s", &k.dpos[d]});
+  out.push_back({"drho", "kg/m^3/s", &k.drho});
+  for (int c = 0; c < 6; ++c) out.push_back({"dS_" + std::to_string(c), "Pa/s", &k.dS[c]});
+  out.push_back({"signal", "m/s", &k.signal});
   return out;
 }
 }  // namespace
 
-std::vector<std::pair<std::string, const std::vector<double>*>> Integrator::carried() const {
+std::vector<CarriedArray<const std::vector<double>>> Integrator::carried() const {
   if (!carried_) return {};
   return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph());
 }
@@ -140,12 +134,12 @@ bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::v
   carried_ = false;
   if (!ip_.leapfrog) return false;
   k1_.resize(n, solver_->xsph());
-  for (const auto& [name, dst] : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph())) {
+  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph())) {
     const std::vector<double>* src = nullptr;
     for (const auto& a : arrays)
-      if (a.first == name) src = &a.second;
+      if (a.first == c.name) src = &a.second;
     if (!src || src->size() != n) return false;
-    *dst = *src;
+    *c.data = *src;
   }
   carried_ = true;
   return true;

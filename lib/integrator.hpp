@@ -48,6 +48,13 @@ struct StepResult {
   double seconds_search = 0, seconds_rates = 0, seconds_update = 0;
 };
 
+// One array of the rates the leapfrog carries between steps.
+template <class V>
+struct CarriedArray {
+  std::string name, units;
+  V* data;
+};
+
 // Thrown when the step falls below dt_min: names the limiting particle.
 struct StepCollapse {
   std::string diagnosis;
@@ -64,7 +71,7 @@ class Integrator {
   // the particles' current order; empty for Heun and before the first step.
   // A checkpoint stores them, and restore_carried() takes them back, so that
   // a resumed run continues bit for bit.
-  std::vector<std::pair<std::string, const std::vector<double>*>> carried() const;
+  std::vector<CarriedArray<const std::vector<double>>> carried() const;
   // Fills the carried rates from `arrays` (the names of carried()); false,
   // and nothing carried, when a name is missing or a size is not n.
   bool restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays, std::size_t n);

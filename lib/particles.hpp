@@ -31,4 +31,14 @@ struct Particles {
   void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch);
 };
 
+// v <- v[order] through `scratch` (which keeps the old buffer); an empty v is
+// left as it is.
+template <class T>
+void permute_array(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  if (v.empty()) return;
+  scratch.resize(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = v[order[i]];
+  v.swap(scratch);
+}
+
 }  // namespace dustsph

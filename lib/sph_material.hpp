@@ -63,7 +63,8 @@ struct PorousLaw {
       for (int c = 0; c < 6; ++c) S[c] *= f;
     return f < 1.0 || regime != Regime::Elastic;
   }
-  // The von Mises factor f of S (1 inside the yield surface, Y = Y(phi)).
+  // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
+  // surface, Y = sqrt(Sigma(phi) |T(phi)|) of the current phi).
   double yield_factor(double rho, const double* S) const {
     if (!plastic) return 1.0;
     const double j2 = 0.5 * (S[0] * S[0] + S[3] * S[3] + S[5] * S[5]) + S[1] * S[1] + S[2] * S[2] + S[4] * S[4];

@@ -141,21 +141,9 @@ $(foreach p,$(ACC_PAIRS_rings),$(eval $(call ACC_RUN,rings,$(call acc_dx,$(p)),$
 $(foreach p,$(ACC_PAIRS_spin),$(eval $(call ACC_RUN,spin,$(call acc_dx,$(p)),$(call acc_fac,$(p)))))
 $(foreach p,$(ACC_PAIRS_spin0),$(eval $(call ACC_RUN,spin0,$(call acc_dx,$(p)),$(call acc_fac,$(p)))))
 
-# the collision: fof and fourpop after collide
-define ACC_COLL
-$(ACC_DIR)/collision_$(1)_$(2)_out.h5: $(ACC_DIR)/collision_$(1)_in.h5 | $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
-	OMP_NUM_THREADS=$(ACC_THREADS) $(BIN)/collide --force --quiet $$< -o $$@ $(call acc_f,$(2)) --set run.t_end=$(ACC_COLL_T) > /dev/null
-	$(BIN)/fof --force --quiet $$@ -o $(ACC_DIR)/collision_$(1)_$(2)_fof.h5
-	$(BIN)/fourpop --force --quiet $(ACC_DIR)/collision_$(1)_$(2)_fof.h5 -o $(ACC_DIR)/collision_$(1)_$(2)_fourpop.h5 > /dev/null
-
-$(ACC_DIR)/collision_$(1)_$(2).json: $(ACC_DIR)/collision_$(1)_$(2)_out.h5 $(ACC)/accuracy.py
-	$(APY) measure collision $$< --input $(ACC_DIR)/collision_$(1)_in.h5 \
-	  --fourpop $(ACC_DIR)/collision_$(1)_$(2)_fourpop.h5 --json $$@
-endef
-$(foreach p,$(ACC_PAIRS_collision),$(eval $(call ACC_COLL,$(call acc_dx,$(p)),$(call acc_fac,$(p)))))
-
-# $(1) variant scene, $(2) dx, $(3) factor, $(4) its collide options
-define ACC_COLL_VARIANT
+# the collision and its variants: fof and fourpop after collide, all from
+# collision_<dx>_in.h5. $(1) scene, $(2) dx, $(3) factor, $(4) collide options
+define ACC_COLL_RUN
 $(ACC_DIR)/$(1)_$(2)_$(3)_out.h5: $(ACC_DIR)/collision_$(2)_in.h5 | $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
 	OMP_NUM_THREADS=$(ACC_THREADS) $(BIN)/collide --force --quiet $$< -o $$@ $(call acc_f,$(3)) --set run.t_end=$(ACC_COLL_T) \
 	  $(4) > /dev/null
@@ -166,7 +154,8 @@ $(ACC_DIR)/$(1)_$(2)_$(3).json: $(ACC_DIR)/$(1)_$(2)_$(3)_out.h5 $(ACC)/accuracy
 	$(APY) measure $(1) $$< --input $(ACC_DIR)/collision_$(2)_in.h5 \
 	  --fourpop $(ACC_DIR)/$(1)_$(2)_$(3)_fourpop.h5 --json $$@
 endef
-$(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_VARIANT,collisionheun,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
+$(foreach p,$(ACC_PAIRS_collision),$(eval $(call ACC_COLL_RUN,collision,$(call acc_dx,$(p)),$(call acc_fac,$(p)),)))
+$(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_RUN,collisionheun,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
   --set integrator.scheme=heun)))
-$(foreach p,$(ACC_PAIRS_collisionsqrt),$(eval $(call ACC_COLL_VARIANT,collisionsqrt,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
+$(foreach p,$(ACC_PAIRS_collisionsqrt),$(eval $(call ACC_COLL_RUN,collisionsqrt,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
   --set material.yield_limiter=sqrt)))

@@ -79,14 +79,6 @@ std::string trajectory_parameters(const std::string& toml) {
   return out;
 }
 
-// The units of a carried rate, by its name (Integrator::carried()).
-std::string rate_units(const std::string& name) {
-  if (name.rfind("dvel", 0) == 0) return "m/s^2";
-  if (name.rfind("dpos", 0) == 0 || name == "signal") return "m/s";
-  if (name == "drho") return "kg/m^3/s";
-  return "Pa/s";
-}
-
 // The leapfrog's carried rates in a checkpoint (/integrator), if any.
 std::vector<std::pair<std::string, std::vector<double>>> read_carried_rates(const std::string& path) {
   std::vector<std::pair<std::string, std::vector<double>>> out;
@@ -161,7 +153,7 @@ int main(int argc, char** argv) {
         // A checkpoint also carries the leapfrog's rates (integrator.hpp).
         if (path == ckpt && !integrator.carried().empty()) {
           h5::Handle g = h5::create_group(file, "integrator");
-          for (const auto& [name, v] : integrator.carried()) h5::write(g, name, *v, rate_units(name));
+          for (const auto& c : integrator.carried()) h5::write(g, c.name, *c.data, c.units);
         }
       });
     };
