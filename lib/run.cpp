@@ -54,6 +54,7 @@ RunParams RunParams::from(const Scene& s) {
   r.stop_when_settled = s.boolean("run.stop_when_settled");
   r.census_interval = s.real("run.census_interval");
   r.settle_time = s.real("run.settle_time");
+  r.settle_after = s.real("run.settle_after");
   r.log_interval = s.integer("run.log_interval");
   r.max_steps = s.integer("run.max_steps");
   r.linking_length = s.real("fof.linking_length");
@@ -122,7 +123,11 @@ bool Simulation::census_settled() {
   if (!same) state_.settled_since = -1;
   else if (state_.settled_since < 0) state_.settled_since = state_.census.back().time;
   state_.census.push_back(c);
-  return state_.settled_since >= 0 && pf_.time - state_.settled_since >= rp_.settle_time * (1 - 1e-12);
+  // The census is taken from the start (its history is in /census), but the
+  // stop waits for run.settle_after: pieces of a merged body can separate
+  // after a long quiet spell (docs/outcome/threshold.md).
+  return state_.settled_since >= 0 && pf_.time - state_.settled_since >= rp_.settle_time * (1 - 1e-12) &&
+         pf_.time >= rp_.settle_after * (1 - 1e-12);
 }
 
 void Simulation::checkpoint() { write_(checkpoint_path(output_), pf_, state_); }

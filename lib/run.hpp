@@ -22,6 +22,7 @@ struct RunParams {
   double checkpoint_interval = 600;  // wall seconds
   bool stop_when_settled = false;
   double census_interval = 2e-3, settle_time = 0.05;
+  double settle_after = 0;  // s: no settle stop before this time
   std::int64_t log_interval = 10;
   std::int64_t max_steps = 0;  // per invocation; 0: no limit
   double linking_length = 0;

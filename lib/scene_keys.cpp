@@ -125,6 +125,8 @@ const std::vector<KeySpec>& Scene::keys() {
        "simulated time between fragment censuses"},
       {"run.settle_time", KeyType::Real, "0.05", "", 0, inf, true, true, "", "s",
        "how long the census must stay unchanged for the run to stop"},
+      {"run.settle_after", KeyType::Real, "0", "", 0, inf, false, true, "", "s",
+       "the settle stop ends no run before this simulated time (a slow break-up can follow a quiet spell)"},
       {"run.max_steps", KeyType::Integer, "0", "", 0, 9.2e18, false, false, "", "steps",
        "stop with a checkpoint after this many steps of one invocation (0: no limit); --resume continues"},
       {"run.log_interval", KeyType::Integer, "10", "", 1, 1e9, false, false, "", "steps",

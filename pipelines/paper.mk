@@ -4,6 +4,10 @@
 #
 #   make paper                                   # RES=quarter, the whole sweep
 #   make -j2 -C pipelines paper RES=half SEEDS=3 # another resolution, 3 patterns
+#   make -C pipelines paper RES=full PAPER_COMMIT=1   # the paper's resolution,
+#                                                # a commit per completed run
+#   make -C pipelines paper-report RES=full      # tables and figures from the
+#                                                # complete runs only
 #   make -C pipelines run SIGMA=0.03 V=12.5 RES=half SEED=2    # one run
 #   make -C pipelines paper SCENE=scenes/small.toml RES=scene \
 #        SIGMAS="0 0.05" VELOCITIES="10 20" EXTRA_SET="--set target.radius=0.03"
@@ -16,7 +20,13 @@
 #     fof.h5     fof
 #     fourpop.h5 fourpop     (+ fourpop.txt, its table rows)
 #     <stage>.log            the stage's stderr (collide: its progress lines)
-# so `make -j2` runs two collides at once, and what is done is not redone. An
+# and its digest (tools/run-digest.py: fourpop's results, the fof catalogue,
+# the census, the filling factors and the final view; tens of kB)
+#   $(PAPER_DOCS)/runs/sigma<S>_v<V>_seed<N>.h5
+# which is committed: the tables and figures are made from the digests, so a
+# fresh checkout rebuilds them without runs/. A digest that exists is final:
+# its run is not redone (remove the digest to redo it).
+# `make -j2` runs two collides at once, and what is done is not redone. An
 # interrupted collide leaves its checkpoint (collide.checkpoint.h5) and no
 # collide.h5; the next make resumes from the checkpoint. A checkpoint older
 # than the collide input is stale (the input was rebuilt) and is removed.
@@ -24,7 +34,8 @@
 # a rebuilt binary (every commit changes the version compiled into it) does
 # not make hours of runs out of date. After a change to the physics, remove
 # the run folders (or make -B) to redo them.
-# The tables and figures of a sweep go to $(DOCS)/paper/.
+# The tables and figures of a sweep go to $(DOCS)/paper/ (RES=full, the
+# paper's resolution) or $(DOCS)/<RES>/paper/.
 # ==============================================================================
 
 # --- what to sweep (all may be given on the command line) ---------------------
@@ -33,6 +44,15 @@ SIGMAS     ?= 0 0.01 0.02 0.03 0.04 0.05
 VELOCITIES ?= 10 12.5
 SEEDS      ?= 1
 RES        ?= quarter
+# At the paper's resolution one run takes about an hour on two cores: one run
+# at a time on both, each to at least 0.3 s (a merged body can come apart
+# after 0.2 s, docs/outcome/threshold.md) and then until its census has not
+# changed for 0.1 s, at most 0.6 s.
+ifeq ($(RES),full)
+  T_END        ?= 0.6
+  SETTLE_AFTER ?= 0.3
+  THREADS      ?= 2
+endif
 # Extra --set options for mkgrid (the scene; later stages inherit them).
 EXTRA_SET  ?=
 # Simulated end time (s) and the settle stop: with SETTLE = s > 0 collide stops
@@ -40,6 +60,8 @@ EXTRA_SET  ?=
 # for s simulated seconds; SETTLE= (empty) always runs to T_END.
 T_END      ?= 0.3
 SETTLE     ?= 0.1
+# The settle stop ends no run before SETTLE_AFTER (s).
+SETTLE_AFTER ?=
 # Threads per collide (two runs at once on two cores with make -j2).
 THREADS    ?= 1
 
@@ -56,7 +78,11 @@ endif
 RES_SET := $(RES_SET_$(RES))
 
 PAPER_RUNS := $(RUNS)/$(RES)
-PAPER_DOCS := $(DOCS)/paper
+PAPER_DOCS := $(if $(filter full,$(RES)),$(DOCS)/paper,$(DOCS)/$(RES)/paper)
+DIGESTS    := $(PAPER_DOCS)/runs
+# PAPER_COMMIT=1: commit each run's digest and the rebuilt tables and figures
+# as the run completes (so that a stopped sweep loses nothing).
+PAPER_COMMIT ?=
 SEED_LIST  := $(shell seq 1 $(SEEDS))
 
 # run_dir(sigma, v0, seed): the folder of one run.
@@ -69,6 +95,10 @@ run_seeds = $(if $(call is_zero,$(1)),1,$(SEED_LIST))
 # Every run of the sweep: one folder per (sigma, v0, seed).
 PAPER_RUN_DIRS := $(foreach s,$(SIGMAS),$(foreach v,$(VELOCITIES),$(foreach n,$(call run_seeds,$(s)),$(call run_dir,$(s),$(v),$(n)))))
 PAPER_RESULTS  := $(PAPER_RUN_DIRS:%=%/fourpop.h5)
+digest_of       = $(DIGESTS)/$(notdir $(1)).h5
+PAPER_DIGESTS  := $(foreach d,$(PAPER_RUN_DIRS),$(call digest_of,$(d)))
+DONE_DIGESTS   := $(wildcard $(PAPER_DIGESTS))
+MISSING_RUNS   := $(notdir $(basename $(filter-out $(DONE_DIGESTS),$(PAPER_DIGESTS))))
 
 # Run a stage with its stderr in a log; on failure show the log's tail.
 # $(1): the log file, $(2): the command.
@@ -91,7 +121,8 @@ $(call run_dir,$(1),$(2),$(3))/collide.h5: $(call run_dir,$(1),$(2),$(3))/$(if $
 	@if [ -e $$(@D)/collide.checkpoint.h5 ] && [ $$(@D)/collide.checkpoint.h5 -ot $$< ]; then \
 	  echo "removing the stale checkpoint $$(@D)/collide.checkpoint.h5"; rm -f $$(@D)/collide.checkpoint.h5; fi
 	$$(call logged_append,$$(@D)/collide.log,OMP_NUM_THREADS=$(THREADS) $(BIN)/collide --force --resume $$< -o $$@ \
-	  --set run.t_end=$(T_END) $(if $(SETTLE),--set run.stop_when_settled=true --set run.settle_time=$(SETTLE)) > $$(@D)/collide.txt)
+	  --set run.t_end=$(T_END) $(if $(SETTLE),--set run.stop_when_settled=true --set run.settle_time=$(SETTLE)) \
+	  $(if $(SETTLE_AFTER),--set run.settle_after=$(SETTLE_AFTER)) > $$(@D)/collide.txt)
 	@cat $$(@D)/collide.txt
 
 $(call run_dir,$(1),$(2),$(3))/fof.h5: $(call run_dir,$(1),$(2),$(3))/collide.h5 | $(BIN)/fof
@@ -101,30 +132,53 @@ $(call run_dir,$(1),$(2),$(3))/fourpop.h5: $(call run_dir,$(1),$(2),$(3))/fof.h5
 	$$(call logged,$$(@D)/fourpop.log,$(BIN)/fourpop --force --quiet $$< -o $$@ > $$(@D)/fourpop.txt)
 endef
 
+# The digest of a run: made when it is missing, from the run's files, and
+# then (PAPER_COMMIT=1) committed with the rebuilt tables and figures. A
+# digest that exists has no prerequisites, so a fresh checkout does not
+# redo its run.
+define PAPER_DIGEST
+$(call digest_of,$(1)): $(1)/fourpop.h5 $(ROOT)/tools/run-digest.py
+	@mkdir -p $$(@D)
+	$(PY) $(ROOT)/tools/run-digest.py $(1) $$@
+	$(if $(PAPER_COMMIT),flock $(PAPER_RUNS)/.commit.lock $(MAKE) --no-print-directory paper-commit RUN_DIGEST=$$@)
+endef
+
 $(foreach s,$(SIGMAS),$(foreach v,$(VELOCITIES),$(foreach n,$(call run_seeds,$(s)),$(eval $(call PAPER_RUN,$(s),$(v),$(n))))))
+$(foreach d,$(PAPER_RUN_DIRS),$(if $(wildcard $(call digest_of,$(d))),,$(eval $(call PAPER_DIGEST,$(d)))))
 
 # --- the report: tables, figures, page ------------------------------------------
 PAPER_TABLES := $(PAPER_DOCS)/table2.csv $(PAPER_DOCS)/table3.csv
 PAPER_FIGS   := $(foreach k,1 2 3 4 5 6 7 8 9,$(PAPER_DOCS)/fig$(k).png)
 PAPER_VALUES := paper/paper_values.csv
 # The command line that made the sweep, for the page.
-PAPER_CMD    := make -j2 paper RES=$(RES) SEEDS=$(SEEDS) T_END=$(T_END) SETTLE=$(SETTLE)$(if $(filter-out scenes/paper.toml,$(SCENE)), SCENE=$(SCENE))$(if $(EXTRA_SET), EXTRA_SET='$(EXTRA_SET)') SIGMAS='$(SIGMAS)' VELOCITIES='$(VELOCITIES)'
+PAPER_CMD    := make$(if $(filter full,$(RES)),, -j2) paper RES=$(RES) SEEDS=$(SEEDS) T_END=$(T_END) SETTLE=$(SETTLE)$(if $(SETTLE_AFTER), SETTLE_AFTER=$(SETTLE_AFTER))$(if $(filter-out scenes/paper.toml,$(SCENE)), SCENE=$(SCENE))$(if $(EXTRA_SET), EXTRA_SET='$(EXTRA_SET)') SIGMAS='$(SIGMAS)' VELOCITIES='$(VELOCITIES)'
 
-.PHONY: paper paper-runs run
-paper: $(PAPER_TABLES) $(PAPER_DOCS)/README.md $(PAPER_FIGS)
-paper-runs: $(PAPER_RESULTS)
+.PHONY: paper paper-runs paper-report paper-commit run
+# paper: every run of the sweep (those without a digest), then the report.
+paper: $(PAPER_DIGESTS)
+	@$(MAKE) --no-print-directory paper-report
+paper-runs: $(PAPER_DIGESTS)
 
 # The page embeds the figure notes (figures.md) that paper-figures.py writes.
 # Remarks on the runs of one resolution, written by hand, go in paper/notes_<RES>.md.
+# The report reads the digests that exist and names the runs still missing;
+# it is remade every time (it is quick).
 PAPER_NOTES  := paper/notes_$(RES).md
-$(PAPER_TABLES) $(PAPER_DOCS)/README.md &: $(PAPER_RESULTS) $(PAPER_VALUES) $(ROOT)/tools/paper-tables.py $(PAPER_DOCS)/figures.md $(wildcard $(PAPER_NOTES))
+paper-report:
 	@mkdir -p $(PAPER_DOCS)
+	$(PY) $(ROOT)/tools/paper-figures.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
+	  --runs $(wildcard $(PAPER_DIGESTS))
 	$(PY) $(ROOT)/tools/paper-tables.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
-	  --t-end $(T_END) --settle '$(SETTLE)' --command "$(PAPER_CMD)" --notes $(PAPER_NOTES) --runs $(PAPER_RUN_DIRS)
+	  --t-end $(T_END) --settle '$(SETTLE)' --settle-after '$(SETTLE_AFTER)' --command "$(PAPER_CMD)" \
+	  --notes $(PAPER_NOTES) --runs $(wildcard $(PAPER_DIGESTS)) --missing $(MISSING_RUNS)
+	@if [ -n "$(strip $(MISSING_RUNS))" ]; then echo "paper: runs not yet complete: $(MISSING_RUNS)"; fi
 
-$(PAPER_FIGS) $(PAPER_DOCS)/figures.md &: $(PAPER_RESULTS) $(PAPER_VALUES) $(ROOT)/tools/paper-figures.py
-	@mkdir -p $(PAPER_DOCS)
-	$(PY) $(ROOT)/tools/paper-figures.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) --runs $(PAPER_RUN_DIRS)
+# One run's digest and the rebuilt report in one commit of those paths only.
+paper-commit:
+	@$(MAKE) --no-print-directory paper-report
+	git add $(RUN_DIGEST) $(PAPER_DOCS)
+	git commit -q -m "paper sweep, $(RES) resolution: run $(notdir $(basename $(RUN_DIGEST))) complete \
+	  (digest, tables and figures rebuilt)" -- $(RUN_DIGEST) $(PAPER_DOCS)
 
 # One chosen run: make -C pipelines run SIGMA=0.03 V=12.5 RES=half SEED=2
 SIGMA ?= 0.03

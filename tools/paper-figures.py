@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """The figures of a paper sweep (Geretshauser, Speith & Kley 2011, Figs. 1-9).
 
-Reads the run folders of pipelines/paper.mk (sigma<S>_v<V>_seed<N>/ with the
-collide input clumps.h5 or grid.h5, fof.h5 and fourpop.h5) and writes
+Reads the run digests of pipelines/paper.mk (tools/run-digest.py: fourpop's
+results with the fof catalogue, the initial and final filling factors and the
+final view of each run, committed under OUT/runs/) and writes
 OUT/fig1.png ... OUT/fig9.png and OUT/figures.md (a note per figure: what the
 paper's figure shows and what ours shows; tools/paper-tables.py puts it into
 OUT/README.md).
 
-  paper-figures.py --paper pipelines/paper/paper_values.csv --out docs/paper --res quarter --runs DIR...
+  paper-figures.py --paper pipelines/paper/paper_values.csv --out docs/paper --res full --runs docs/paper/runs/*.h5
 """
 import argparse
 import csv
@@ -34,35 +35,25 @@ def sattr(x):
     return x.decode() if isinstance(x, bytes) else (x.item() if isinstance(x, np.generic) else x)
 
 
-def parse_dir(d):
-    m = re.search(r"sigma([^_]+)_v([^_]+)_seed(\d+)$", os.path.basename(os.path.normpath(d)))
-    return float(m.group(1)), float(m.group(2)), int(m.group(3))
-
-
-def toml_real(toml, section, key, default):
-    m = re.search(r"\[%s\][^\[]*?^%s\s*=\s*([-+0-9.eE]+)" % (section, key), toml, re.M | re.S)
-    return float(m.group(1)) if m else default
-
-
-def read_particles(path):
-    with h5py.File(path, "r") as f:
-        p = f["particles"]
-        out = {k: p[k][()] for k in ("position", "velocity", "density", "body", "mass")}
-        if "fragment" in p:
-            out["fragment"] = p["fragment"][()]
-        toml = sattr(f["parameters"].attrs["toml"])
-    out["rho_s"] = toml_real(toml, "material", "rho_s", 2000.0)
-    out["phi"] = out["density"] / out["rho_s"]
-    return out
-
-
-def read_fourpop(path):
+def read_digest(path):
+    """A run digest: fourpop's attributes, the power-law curve, and the name's sigma, v0, seed."""
     with h5py.File(path, "r") as f:
         r = {k: sattr(f.attrs[k]) for k in f.attrs}
         pl = f["power_law"]
         for k in ("x", "y", "y_fit"):
             r["pl_" + k] = pl[k][()] if k in pl else np.array([])
+    m = re.search(r"sigma([^_]+)_v([^_]+)_seed(\d+)$", r["run"])
+    r.update(sigma=float(m.group(1)), v=float(m.group(2)), seed=int(m.group(3)), dir=path)
     return r
+
+
+def read_group(path, group):
+    """Every dataset and attribute of one group of a digest."""
+    with h5py.File(path, "r") as f:
+        g = f[group]
+        out = {k: g[k][()] for k in g if isinstance(g[k], h5py.Dataset)}
+        out.update({k: sattr(v) for k, v in g.attrs.items()})
+    return out
 
 
 def read_paper(path):
@@ -72,21 +63,6 @@ def read_paper(path):
             rows[(round(float(row["phi_sigma"]), 6), round(float(row["v0"]), 6))] = {
                 k: (float(v) if k != "note" else v) for k, v in row.items()}
     return rows
-
-
-def impact_axis(parts):
-    """Unit vector of the projectile's velocity (body 1), default x."""
-    sel = parts["body"] == 1
-    v = parts["velocity"][sel].mean(axis=0) if sel.any() else np.array([1.0, 0, 0])
-    n = np.linalg.norm(v)
-    return v / n if n > 0 else np.array([1.0, 0, 0])
-
-
-def perp_basis(e):
-    a = np.array([0, 0, 1.0]) if abs(e[2]) < 0.9 else np.array([0, 1.0, 0])
-    u = np.cross(e, a)
-    u /= np.linalg.norm(u)
-    return u, np.cross(e, u)
 
 
 def panel_grid(n):
@@ -106,12 +82,12 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     paper = read_paper(a.paper)
 
-    runs = []
-    for d in a.runs:
-        s, v, n = parse_dir(d)
-        r = read_fourpop(os.path.join(d, "fourpop.h5"))
-        r.update(dir=d, sigma=s, v=v, seed=n)
-        runs.append(r)
+    runs = [read_digest(p) for p in a.runs]
+    if not runs:
+        print("paper-figures: no complete run, no figures")
+        with open(os.path.join(a.out, "figures.md"), "w") as fh:
+            fh.write("## The figures\n\nNo run of the sweep is complete yet.\n")
+        return 0
     sigmas = sorted({r["sigma"] for r in runs})
     vels = sorted({r["v"] for r in runs})
     first = {}
@@ -129,27 +105,26 @@ def main():
             return math.nan, math.nan
         return float(x.mean()), float(x.std(ddof=1)) if len(x) > 1 else 0.0
 
-    def collide_input(d):
-        c = os.path.join(d, "clumps.h5")
-        return c if os.path.exists(c) else os.path.join(d, "grid.h5")
-
     # --- Fig. 1: the initial filling-factor distributions (binned and cumulative)
     v_ref = vels[0]
     ref_sigmas = [s for s in sigmas if (s, v_ref) in first]
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
     widths = []
     for i, s in enumerate(ref_sigmas):
-        p = read_particles(collide_input(first[(s, v_ref)]["dir"]))
-        phi = p["phi"]
-        widths.append((s, float(phi.std())))
+        ini = read_group(first[(s, v_ref)]["dir"], "initial")
+        fine, counts = ini["phi_edges"], ini["phi_counts"].astype(float)
+        centres = 0.5 * (fine[1:] + fine[:-1])
+        n_all = counts.sum()
+        mean = (counts * centres).sum() / n_all
+        widths.append((s, float(np.sqrt((counts * (centres - mean) ** 2).sum() / n_all))))
         bins = np.linspace(0.15, 0.55, 81)
-        h, e = np.histogram(phi, bins=bins)
-        ax1.step(0.5 * (e[1:] + e[:-1]), h / len(phi), where="mid", label="phi_sigma = %g" % s)
-        xs = np.sort(phi)
-        ax2.plot(xs, np.arange(1, len(xs) + 1) / len(xs), label="phi_sigma = %g" % s)
+        h, e = np.histogram(centres, bins=bins, weights=counts)
+        ax1.step(0.5 * (e[1:] + e[:-1]), h / n_all, where="mid", label="phi_sigma = %g" % s)
+        ax2.step(fine[1:], np.cumsum(counts) / n_all, where="post", label="phi_sigma = %g" % s)
     ax1.set_ylabel("fraction of particles per bin")
     ax1.set_yscale("log")
     ax1.legend(fontsize=8)
+    ax2.set_xlim(0.15, 0.55)
     ax2.set_xlabel("filling factor phi")
     ax2.set_ylabel("cumulative fraction")
     fig.suptitle("Fig. 1: initial filling factors, target and projectile (%s resolution)" % res, fontsize=10)
@@ -165,16 +140,10 @@ def main():
     rows, cols = panel_grid(len(ref_sigmas))
     fig, axs = plt.subplots(rows, cols, figsize=(3.3 * cols, 3.2 * rows), squeeze=False)
     for ax, s in zip(axs.flat, ref_sigmas):
-        p = read_particles(collide_input(first[(s, v_ref)]["dir"]))
-        e = impact_axis(p)
-        u, w_ = perp_basis(e)
-        t = p["body"] == 0
-        x = p["position"][t]
-        c = x.mean(axis=0)
-        dx = np.median(np.diff(np.unique(np.round(x[:, 0], 9))))
-        sel = np.abs((x - c) @ w_) < 0.5 * dx + 1e-12
-        sc = ax.scatter((x[sel] - c) @ e, (x[sel] - c) @ u, c=p["phi"][t][sel], marker="s",
-                        s=(0.9 * 3.0 * 72 * dx / max(1e-9, np.ptp((x[sel] - c) @ e) + dx)) ** 2,
+        sl = read_group(first[(s, v_ref)]["dir"], "initial/slice")
+        dx = sl["dx"]
+        sc = ax.scatter(sl["along"], sl["across"], c=sl["phi"], marker="s",
+                        s=(0.9 * 3.0 * 72 * dx / max(1e-9, np.ptp(sl["along"]) + dx)) ** 2,
                         cmap="viridis", vmin=0.2, vmax=0.5, linewidths=0)
         ax.set_aspect("equal")
         ax.set_title("phi_sigma = %g" % s, fontsize=9)
@@ -195,25 +164,17 @@ def main():
     nfrag = []
     for ax, s in zip(axs.flat, ref_sigmas):
         r = first[(s, v_ref)]
-        p = read_particles(os.path.join(r["dir"], "fof.h5"))
-        e = impact_axis(read_particles(collide_input(r["dir"])))
-        u, w_ = perp_basis(e)
-        x = p["position"]
-        c = x.mean(axis=0)
-        depth = (x - c) @ e
-        order = np.argsort(depth)
-        fr = p["fragment"]
-        counts = np.bincount(fr)
-        single = counts[fr] == 1
+        view = read_group(r["dir"], "final/view")
+        img, lim, sizes = view["fragment"], float(view["extent"]), view["fragment_n_particles"]
         cmap = plt.get_cmap("tab20")
-        col = np.array([cmap(int(k) % 20) for k in fr])
-        col[single] = (0.6, 0.6, 0.6, 0.5)
-        ax.scatter(((x - c) @ u)[order], ((x - c) @ w_)[order], c=col[order], s=4 if len(x) < 50000 else 1,
-                   linewidths=0)
-        ax.set_aspect("equal")
-        rad = np.hypot((x - c) @ u, (x - c) @ w_)
-        lim = max(0.05, 1.15 * float(np.percentile(rad, 99.5)))
-        ax.set_xlim(-lim, lim), ax.set_ylim(-lim, lim)
+        rgba = np.ones(img.shape + (4,))
+        hit = img >= 0
+        rgba[hit] = cmap(img[hit] % 20)
+        single = np.zeros(img.shape, bool)
+        single[hit] = sizes[img[hit]] == 1
+        rgba[single] = (0.6, 0.6, 0.6, 1.0)
+        ax.imshow(rgba, origin="lower", extent=(-lim, lim, -lim, lim), interpolation="nearest")
+        counts = sizes
         ax.set_title("phi_sigma = %g: %d fragments\n(%.2f m across)" % (s, len(counts), 2 * lim), fontsize=8)
         ax.set_xticks([]), ax.set_yticks([])
         nfrag.append((s, len(counts), int((counts >= 2).sum()), r["outcome"], float(r["time"])))
@@ -274,7 +235,9 @@ def main():
                 "the sum grows with phi_sigma, the sub-resolution share most. Ours beside the paper's (hatched): "
                 "E_tot / E_init from %s." % "; ".join("%.3f to %.3f at v0 %g" % (lo, hi, v) for v, lo, hi in esum))
 
-    # --- Fig. 6: cumulative mass against the fragments' mean filling factor
+    # --- Fig. 6: cumulative mass against the fragments' mean filling factor, with the
+    # paper's mark: "in most cases more than 85 % of the fragment mass" at phi >~ 0.42
+    # (Sect. 4.3), i.e. the curve at phi = 0.42 at or below 0.15.
     fig, axs = plt.subplots(len(vels), 1, figsize=(6, 3.2 * len(vels)), squeeze=False)
     med = []
     for ax, v in zip(axs[:, 0], vels):
@@ -282,24 +245,35 @@ def main():
             if (s, v) not in first:
                 continue
             r = first[(s, v)]
-            with h5py.File(os.path.join(r["dir"], "fof.h5"), "r") as f:
-                m = f["fragments/mass"][()]
-                ph = f["fragments/mean_filling_factor"][()]
+            fr = read_group(r["dir"], "fragments")
+            m, ph = fr["mass"], fr["mean_filling_factor"]
             o = np.argsort(ph)
             cum = np.cumsum(m[o]) / m.sum()
-            ax.step(ph[o], cum, where="post", label="phi_sigma = %g" % s)
-            med.append((s, v, float(ph[o][np.searchsorted(cum, 0.5)])))
+            ax.step(np.r_[ph[o][0], ph[o]], np.r_[0.0, cum], where="post", label="phi_sigma = %g" % s)
+            fin = read_group(r["dir"], "final")
+            centres = 0.5 * (fin["phi_edges"][1:] + fin["phi_edges"][:-1])
+            above_p = fin["phi_mass"][centres >= 0.42].sum() / fin["phi_mass"].sum()
+            med.append((s, v, float(ph[o][np.searchsorted(cum, 0.5)]), float(m[ph >= 0.42].sum() / m.sum()),
+                        float(above_p)))
         ax.axvline(0.35, color="k", lw=0.6, ls=":")
+        ax.axvline(0.42, color="r", lw=0.8, ls="--")
+        ax.axhline(0.15, color="r", lw=0.8, ls="--")
+        ax.set_xlim(0.2, 0.65)
+        ax.set_ylim(0, 1.02)
         ax.set_ylabel("m_cum / m_tot")
-        ax.set_title("v0 = %g m/s (dotted: phi_i = 0.35)" % v, fontsize=9)
+        ax.set_title("v0 = %g m/s (dotted: phi_i = 0.35; red: the paper's > 85 %% of the mass at phi >= 0.42)" % v,
+                     fontsize=8)
     axs[-1, 0].set_xlabel("mean filling factor of the fragment")
     axs[0, 0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "fig6.png"), dpi=110)
     plt.close(fig)
     notes[6] = ("**Fig. 6** (cumulative mass over the fragments' mean filling factor). The paper: the curves lie well "
-                "above phi_i = 0.35: the collision compacts the material. Ours (seed 1): the mass-median filling "
-                "factor is %s." % ", ".join("%.3f (phi_sigma %g, v0 %g)" % (p, s, v) for s, v, p in med))
+                "above phi_i = 0.35, and in most cases more than 85 %% of the fragment mass is in fragments of "
+                "phi >~ 0.42 (red lines: a curve passing below their crossing meets it). Ours (seed 1): mass-median "
+                "fragment filling factor; the mass fraction in fragments of mean phi >= 0.42; the mass fraction of "
+                "particles at phi >= 0.42 (the fragment mean hides the spread inside a body): %s." %
+                "; ".join("phi_sigma %g, v0 %g: %.3f, %.2f, %.2f" % x for x in med))
 
     # --- Fig. 7: the power-law population, m_cum / m_pw against m_f / m_pw, with the fits
     fig, axs = plt.subplots(len(vels), 1, figsize=(6, 3.4 * len(vels)), squeeze=False)

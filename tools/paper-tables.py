@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Collect the fourpop results of a paper sweep into the paper's Tables 2 and 3.
 
-Reads, per run folder (pipelines/paper.mk: sigma<S>_v<V>_seed<N>/), the root
-attributes of fourpop.h5 and the /run group of collide.h5, and writes
+Reads the digest of each complete run (tools/run-digest.py: fourpop's
+attributes and collide's /run group, committed under OUT/runs/), and writes
   OUT/table2.csv  phi_sigma, v0, E_tot, m1, E1, m2, E2, m_pw, E_pw, N_pw,
                   m_sr, E_sr, N_sr, resolution, seed   (one row per run)
   OUT/table3.csv  phi_sigma, v0, kappa, kappa_err, mu, mu_err, resolution, seed
@@ -12,7 +12,8 @@ attributes of fourpop.h5 and the /run group of collide.h5, and writes
                   paper's, the resolution, t_end, wall times and commands.
 
   paper-tables.py --paper pipelines/paper/paper_values.csv --out docs/paper \
-      --res quarter --t-end 0.3 --settle 0.1 --command "make paper" --runs DIR...
+      --res quarter --t-end 0.3 --settle 0.1 --command "make paper" \
+      --runs OUT/runs/*.h5 --missing NAME...   (runs of the sweep not yet complete)
 """
 import argparse
 import csv
@@ -45,13 +46,14 @@ def attr(f, k):
     return v
 
 
-def read_run(d):
-    """One run folder -> dict of its numbers."""
-    r = {"dir": d}
-    with h5py.File(os.path.join(d, "fourpop.h5"), "r") as f:
+def read_run(path):
+    """One run digest (tools/run-digest.py) -> dict of its numbers."""
+    r = {"dir": path}
+    with h5py.File(path, "r") as f:
         for k in T2 + ["kappa", "kappa_err", "mu", "mu_err", "m_target", "m_projectile",
                        "n_particles", "n_fragments", "time", "outcome", "fit_status"]:
             r[k] = attr(f, k)
+        r["name"] = attr(f, "run")
         toml = f["parameters"].attrs["toml"]
         toml = toml.decode() if isinstance(toml, bytes) else str(toml)
         r["commands"] = []
@@ -61,20 +63,20 @@ def read_run(d):
             if k.endswith("_collide"):
                 ver = f["provenance"][k].attrs.get("version", "")
                 r["collide_version"] = ver.decode() if isinstance(ver, bytes) else str(ver)
-    m = re.search(r"_seed(\d+)$", os.path.basename(os.path.normpath(d)))
+        run = f["run"]
+        r["wall"] = float(run.attrs["wall_seconds"])
+        r["stop_reason"] = attr(run, "stop_reason")
+        r["t_final"] = float(run.attrs["time"])
+        r["steps"] = int(run.attrs["step"])
+        r["settled_since"] = float(run.attrs.get("settled_since", -1))
+        r["n_census"] = len(f["census/time"]) if "time" in f["census"] else 0
+    m = re.search(r"_seed(\d+)$", r["name"])
     r["seed"] = int(m.group(1)) if m else int(re.search(r"^seed\s*=\s*(\d+)", toml, re.M).group(1))
     for key, name in (("spacing", "dx"), ("smoothing_length", "h"), ("t_end", "t_end")):
         mm = re.search(r"^%s\s*=\s*([-+0-9.eE]+)" % key, toml, re.M)
         r[name] = float(mm.group(1)) if mm else math.nan
     mm = re.search(r"\[clumps\][^\[]*?^radius\s*=\s*([-+0-9.eE]+)", toml, re.M | re.S)
     r["R_c"] = float(mm.group(1)) if mm else math.nan
-    with h5py.File(os.path.join(d, "collide.h5"), "r") as f:
-        run = f["run"]
-        r["wall"] = float(run.attrs["wall_seconds"])
-        sr = run.attrs["stop_reason"]
-        r["stop_reason"] = sr.decode() if isinstance(sr, bytes) else str(sr)
-        r["t_final"] = float(f.attrs["time"])
-        r["steps"] = int(f.attrs["step"])
     return r
 
 
@@ -256,7 +258,9 @@ def verdict(checks):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", nargs="+", required=True, help="run folders (each with fourpop.h5 and collide.h5)")
+    ap.add_argument("--runs", nargs="*", default=[], help="run digests (tools/run-digest.py)")
+    ap.add_argument("--missing", nargs="*", default=[], help="names of the sweep's runs not yet complete")
+    ap.add_argument("--settle-after", default="")
     ap.add_argument("--paper", required=True, help="the paper's Tables 2 and 3 (CSV)")
     ap.add_argument("--out", required=True, help="output folder")
     ap.add_argument("--res", default="quarter")
@@ -269,6 +273,13 @@ def main():
     runs = sorted((read_run(d) for d in a.runs), key=lambda r: (r["v0"], r["phi_sigma"], r["seed"]))
     paper = read_paper(a.paper)
     os.makedirs(a.out, exist_ok=True)
+    missing = sorted(a.missing)
+    if not runs:
+        with open(os.path.join(a.out, "README.md"), "w") as fh:
+            fh.write("# The paper's Tables 2 and 3, reproduced (%s resolution)\n\nNo run of the sweep is complete yet; "
+                     "missing: %s. Command: `%s`.\n" % (a.res, ", ".join(missing), a.command))
+        print("paper-tables: no complete run; %d missing" % len(missing))
+        return 0
     write_csv(os.path.join(a.out, "table2.csv"), T2, runs, a.res)
     write_csv(os.path.join(a.out, "table3.csv"), T3, runs, a.res)
 
@@ -320,10 +331,13 @@ def main():
        ", ".join("%g" % v for v in velocities), nseeds))
     w("| run.t_end | %s s%s |" % (a.t_end or "%g" % r0["t_end"],
                                    "; collide stops earlier once the fragment census (count, largest, second largest) "
-                                   "has not changed for %s s (run.stop_when_settled, run.settle_time)" % a.settle if a.settle else ""))
+                                   "has not changed for %s s (run.stop_when_settled, run.settle_time)%s" %
+                                   (a.settle, ", but not before %s s (run.settle_after)" % a.settle_after
+                                    if a.settle_after else "") if a.settle else ""))
     walls = np.array([r["wall"] for r in runs])
     w("| collide wall time per run | %.0f s mean, %.0f to %.0f s; %.0f s in all (/run/wall_seconds) |" %
       (walls.mean(), walls.min(), walls.max(), walls.sum()))
+    w("| runs not yet complete | %s |" % (", ".join(missing) if missing else "none"))
     w("| collide version (git describe, from /provenance) | %s |" %
       ", ".join(sorted({r.get("collide_version", "?") for r in runs})))
     w("| command | `%s` |" % a.command)
@@ -335,12 +349,15 @@ def main():
     for c in ex["commands"]:
         w(re.sub(r"\S*/runs/", "../runs/", c))
     w("```\n")
-    w("Per run (the collide output's /run group and fourpop's outcome):\n")
-    w("| phi_sigma | v0 (m/s) | seed | t reached (s) | steps | stop | wall (s) | fragments | outcome |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("Per run (the collide output's /run group and fourpop's outcome; census unchanged since: the time from "
+      "which collide's fragment census stayed the same, – where the run took no census):\n")
+    w("| phi_sigma | v0 (m/s) | seed | t reached (s) | census unchanged since (s) | steps | stop | wall (s) | fragments | outcome |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
     for r in runs:
-        w("| %g | %g | %d | %.4g | %d | %s | %.0f | %d | %s |" % (r["phi_sigma"], r["v0"], r["seed"], r["t_final"], r["steps"],
-                                                            r["stop_reason"], r["wall"], r["n_fragments"], r["outcome"]))
+        since = "%.3g" % r["settled_since"] if r["n_census"] and r["settled_since"] >= 0 else "–"
+        w("| %g | %g | %d | %.4g | %s | %d | %s | %.0f | %d | %s |" % (
+            r["phi_sigma"], r["v0"], r["seed"], r["t_final"], since, r["steps"], r["stop_reason"], r["wall"],
+            r["n_fragments"], r["outcome"]))
     w("")
     if a.res != "full":
         w("**What the resolution means.** These runs are not at the paper's resolution. "

@@ -170,6 +170,23 @@ PY
   assert_success
 }
 
+@test "the settle stop waits for run.settle_after, with the census taken from the start" {
+  mkgrid --config "$SCENES/small.toml" "${TINY[@]}" --set projectile.velocity=0 -o rest.h5 --quiet
+  run collide rest.h5 -o out.h5 --quiet --set run.t_end=1 --set run.stop_when_settled=true \
+    --set run.census_interval=0.002 --set run.settle_time=0.006 --set run.settle_after=0.02
+  assert_success
+  run $PY - <<'PY'
+import h5py
+f = h5py.File("out.h5")
+t = f.attrs["time"]
+assert 0.0199 < t < 0.0221, t
+assert f["run"].attrs["stop_reason"].startswith("settled"), f["run"].attrs["stop_reason"]
+c = f["census/time"][:]
+assert c[0] < 0.0021 and len(c) >= 10, c
+PY
+  assert_success
+}
+
 @test "the leapfrog (default) and Heun's scheme: one and two force evaluations a step, the same trajectory to the time error" {
   make_input
   collide in.h5 -o leap.h5 --quiet

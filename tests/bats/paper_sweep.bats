@@ -1,9 +1,10 @@
 #!/usr/bin/env bats
 # The paper sweep (pipelines/paper.mk) end to end at a tiny size: small.toml
 # with 0.025 m and 0.015 m bodies, t_end 4 ms, 2 sigmas x 2 velocities, into
-# the test's own RUNS and DOCS. Checks the run folders, the tables (every
-# row and column, numbers that parse), the page, the figures, and that a
-# second make has nothing left to do.
+# the test's own RUNS and DOCS. Checks the run folders, the digests, the
+# tables (every row and column, numbers that parse), the page, the figures,
+# that a second make has nothing left to do, and that the report is rebuilt
+# from the digests alone (a fresh checkout, without runs/).
 load common
 bats_require_minimum_version 1.5.0
 
@@ -35,7 +36,7 @@ setup_file() {
 }
 
 @test "paper sweep: table2.csv and table3.csv have every run and column, and the numbers parse" {
-  cd "$BATS_FILE_TMPDIR/docs/paper"
+  cd "$BATS_FILE_TMPDIR/docs/scene/paper"
   run $PY - <<'PY'
 import csv, math
 want2 = "phi_sigma v0 E_tot m1 E1 m2 E2 m_pw E_pw N_pw m_sr E_sr N_sr resolution seed".split()
@@ -61,7 +62,7 @@ PY
 }
 
 @test "paper sweep: the page and the nine figures appear" {
-  D="$BATS_FILE_TMPDIR/docs/paper"
+  D="$BATS_FILE_TMPDIR/docs/scene/paper"
   for k in 1 2 3 4 5 6 7 8 9; do
     assert_file_exists "$D/fig$k.png"
     run $PY -c "import sys; sys.exit(open('$D/fig$k.png','rb').read(8) != b'\x89PNG\r\n\x1a\n')"
@@ -78,9 +79,57 @@ PY
   assert_success
 }
 
-@test "paper sweep: what is done is not redone; one chosen run prints its rows" {
-  run sweep -q paper
+@test "paper sweep: a digest per run, small, with the results, the census, the filling factors and the view" {
+  D="$BATS_FILE_TMPDIR/docs/scene/paper/runs"
+  for d in sigma0_v10_seed1 sigma0_v12.5_seed1 sigma0.05_v10_seed1 sigma0.05_v12.5_seed1; do
+    assert_file_exists "$D/$d.h5"
+  done
+  run $PY - "$D" "$BATS_FILE_TMPDIR/runs/scene" <<'PY'
+import os, sys, h5py, numpy as np
+d, r = sys.argv[1], sys.argv[2]
+f = h5py.File(os.path.join(d, "sigma0.05_v12.5_seed1.h5"))
+src = h5py.File(os.path.join(r, "sigma0.05_v12.5_seed1", "fourpop.h5"))
+assert f.attrs["format"] == "dustsph-run-digest" and f.attrs["run"] == "sigma0.05_v12.5_seed1"
+for k in ("m1", "E_tot", "N_pw", "outcome"):
+    assert f.attrs[k] == src.attrs[k], k
+n = f.attrs["n_particles"]
+assert f["initial/phi_counts"][:].sum() == n
+assert abs(f["final/phi_mass"][:].sum() - f.attrs["m_target"] - f.attrs["m_projectile"]) < 1e-9
+assert abs(f["fragments/mass"][:].sum() - f["final/phi_mass"][:].sum()) < 1e-9
+img = f["final/view/fragment"][:]
+assert img.max() < len(f["final/view/fragment_n_particles"]) and (img >= 0).any()
+assert f["run"].attrs["time"] > 0 and "provenance" in f and "power_law" in f
+assert os.path.getsize(os.path.join(d, "sigma0.05_v12.5_seed1.h5")) < 400e3
+print("ok")
+PY
   assert_success
+  assert_output ok
+}
+
+@test "paper sweep: the report is rebuilt from the digests alone, and names the runs not yet complete" {
+  cp -r "$BATS_FILE_TMPDIR/docs" "$BATS_TEST_TMPDIR/docs"
+  fresh() {
+    make --no-print-directory -C "$ROOT/pipelines" "$@" RUNS="$BATS_TEST_TMPDIR/runs" DOCS="$BATS_TEST_TMPDIR/docs" \
+      SCENE=scenes/small.toml RES=scene SIGMAS="0 0.05 0.02" VELOCITIES="10 12.5" T_END=0.004 \
+      EXTRA_SET="--set target.radius=0.025 --set projectile.radius=0.015"
+  }
+  rm "$BATS_TEST_TMPDIR"/docs/scene/paper/table2.csv
+  run fresh paper-report
+  assert_success
+  refute_output --partial 'bin/collide'
+  assert_output --partial 'runs not yet complete: sigma0.02_v10_seed1 sigma0.02_v12.5_seed1'
+  assert_file_exists "$BATS_TEST_TMPDIR/docs/scene/paper/table2.csv"
+  run grep -c '^0' "$BATS_TEST_TMPDIR/docs/scene/paper/table2.csv"
+  assert_output 4
+  run grep -F '| runs not yet complete | sigma0.02_v10_seed1, sigma0.02_v12.5_seed1 |' "$BATS_TEST_TMPDIR/docs/scene/paper/README.md"
+  assert_success
+}
+
+@test "paper sweep: what is done is not redone; one chosen run prints its rows" {
+  run sweep paper
+  assert_success
+  refute_output --partial 'bin/collide'
+  refute_output --partial 'run-digest'
   run --separate-stderr sweep run SIGMA=0.05 V=12.5 SEED=1
   assert_success
   assert_line --regexp '^table2	0.05	12.5	'
