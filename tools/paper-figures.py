@@ -138,7 +138,7 @@ def main():
 
     # --- Fig. 2: the target interior, a slice through the centre containing the impact axis
     rows, cols = panel_grid(len(ref_sigmas))
-    fig, axs = plt.subplots(rows, cols, figsize=(3.3 * cols, 3.2 * rows), squeeze=False)
+    fig, axs = plt.subplots(rows, cols, figsize=(max(6.5, 3.3 * cols), 3.2 * rows + 0.5), squeeze=False)
     for ax, s in zip(axs.flat, ref_sigmas):
         sl = read_group(first[(s, v_ref)]["dir"], "initial/slice")
         dx = sl["dx"]
@@ -160,7 +160,7 @@ def main():
                 "every panel and its contrast grows.")
 
     # --- Fig. 3: final state of the lower-speed runs, coloured by fragment, along the impact direction
-    fig, axs = plt.subplots(rows, cols, figsize=(3.3 * cols, 3.3 * rows), squeeze=False)
+    fig, axs = plt.subplots(rows, cols, figsize=(max(6.5, 3.3 * cols), 3.3 * rows + 0.5), squeeze=False)
     nfrag = []
     for ax, s in zip(axs.flat, ref_sigmas):
         r = first[(s, v_ref)]
