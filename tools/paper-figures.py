@@ -182,6 +182,7 @@ def main():
         ax.axis("off")
     fig.suptitle("Fig. 3: final state at v0 = %g m/s, seen along the impact direction (grey: single particles)"
                  % v_ref, fontsize=9)
+    fig.subplots_adjust(top=0.84 if rows == 1 else 0.9)
     fig.savefig(os.path.join(a.out, "fig3.png"), dpi=110)
     plt.close(fig)
     notes[3] = ("**Fig. 3** (final state of the 10 m/s runs). The paper: seen along the impact direction, the bodies "
