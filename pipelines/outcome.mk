@@ -67,5 +67,6 @@ $(OUT_DIR)/%/outcome.csv: $(ROOT)/tools/outcome-vs-time.py | $(BIN)/mkgrid $(BIN
 	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log
 	$(PY) $(ROOT)/tools/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap[0-9][0-9][0-9].h5 $(@D)/final.h5 > $(@D)/outcome.txt
 
-$(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/tools/outcome-report.py outcome_notes.md
-	$(PY) $(ROOT)/tools/outcome-report.py --out $@ --figure $(DOCS)/figures/outcome_vs_time.png --notes outcome_notes.md $(OUT_CSVS)
+$(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/tools/outcome-report.py outcome_notes.md outcome_preface.md
+	$(PY) $(ROOT)/tools/outcome-report.py --out $@ --figure $(DOCS)/figures/outcome_vs_time.png --notes outcome_notes.md \
+	  --threshold $(DOCS)/outcome/threshold.csv --preface outcome_preface.md $(OUT_CSVS)

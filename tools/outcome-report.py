@@ -40,6 +40,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--figure", required=True)
     ap.add_argument("--notes", help="Markdown appended after the summary table")
+    ap.add_argument("--threshold", help="the default model's threshold (docs/outcome/threshold.csv), shown first")
+    ap.add_argument("--preface", help="Markdown after the threshold table: the chosen default and its reasons")
     ap.add_argument("csvs", nargs="+")
     args = ap.parse_args()
     runs = {os.path.basename(os.path.dirname(c)): load(c) for c in args.csvs}
@@ -68,6 +70,19 @@ def main():
            "Made by `make -C pipelines outcome` (variables OUT_RES, OUT_V, OUT_T_END, OUT_DT, OUT_VARIANTS). "
            "A run is named resolution_speed_variant; the variants of MODEL.md's choices:", ""]
     out += ["- `%s`: %s" % v for v in VARIANTS]
+    if args.threshold and os.path.exists(args.threshold):
+        out += ["", "## The default model's threshold", "",
+                "The highest speed that sticks (m1/m_tot >= 0.95) and the lowest that fragments (m1/m_tot <= 0.8), "
+                "homogeneous and at phi_sigma 0.02 and 0.05 (clump seed 1), from "
+                "[outcome/threshold.csv](outcome/threshold.csv) (`make threshold`):", "",
+                "| resolution | phi_sigma | v_stick [m/s] | v_frag [m/s] |", "|---|---|---|---|"]
+        out += ["| %s | %s | %s | %s |" % (r["resolution"], r["phi_sigma"], r["v_stick"], r["v_frag"])
+                for r in load(args.threshold)]
+        out += ["", "The paper: 11.5 to 12.5 m/s homogeneous (its companion paper's Fig. 4; Table 2: sticking at "
+                "10 m/s, fragmentation at 12.5 m/s), 10 m/s or less from phi_sigma = 0.02 on."]
+    if args.preface:
+        with open(args.preface) as f:
+            out += ["", f.read().rstrip()]
     out += ["", "**The model's threshold** (the highest speed that sticks and the lowest that fragments, bisected per "
             "resolution and per candidate formulation, with runs long enough for the pieces to separate) is in "
             "[outcome/threshold.md](outcome/threshold.md) and [outcome/threshold.csv](outcome/threshold.csv); it "
