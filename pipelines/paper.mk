@@ -94,7 +94,6 @@ run_seeds = $(if $(call is_zero,$(1)),1,$(SEED_LIST))
 
 # Every run of the sweep: one folder per (sigma, v0, seed).
 PAPER_RUN_DIRS := $(foreach s,$(SIGMAS),$(foreach v,$(VELOCITIES),$(foreach n,$(call run_seeds,$(s)),$(call run_dir,$(s),$(v),$(n)))))
-PAPER_RESULTS  := $(PAPER_RUN_DIRS:%=%/fourpop.h5)
 digest_of       = $(DIGESTS)/$(notdir $(1)).h5
 PAPER_DIGESTS  := $(foreach d,$(PAPER_RUN_DIRS),$(call digest_of,$(d)))
 DONE_DIGESTS   := $(wildcard $(PAPER_DIGESTS))
@@ -147,8 +146,6 @@ $(foreach s,$(SIGMAS),$(foreach v,$(VELOCITIES),$(foreach n,$(call run_seeds,$(s
 $(foreach d,$(PAPER_RUN_DIRS),$(if $(wildcard $(call digest_of,$(d))),,$(eval $(call PAPER_DIGEST,$(d)))))
 
 # --- the report: tables, figures, page ------------------------------------------
-PAPER_TABLES := $(PAPER_DOCS)/table2.csv $(PAPER_DOCS)/table3.csv
-PAPER_FIGS   := $(foreach k,1 2 3 4 5 6 7 8 9,$(PAPER_DOCS)/fig$(k).png)
 PAPER_VALUES := paper/paper_values.csv
 # The command line that made the sweep, for the page.
 PAPER_CMD    := make$(if $(filter full,$(RES)),, -j2) paper RES=$(RES) SEEDS=$(SEEDS) T_END=$(T_END) SETTLE=$(SETTLE)$(if $(SETTLE_AFTER), SETTLE_AFTER=$(SETTLE_AFTER))$(if $(filter-out scenes/paper.toml,$(SCENE)), SCENE=$(SCENE))$(if $(EXTRA_SET), EXTRA_SET='$(EXTRA_SET)') SIGMAS='$(SIGMAS)' VELOCITIES='$(VELOCITIES)'
@@ -167,10 +164,10 @@ PAPER_NOTES  := paper/notes_$(RES).md
 paper-report:
 	@mkdir -p $(PAPER_DOCS)
 	$(PY) $(ROOT)/tools/paper-figures.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
-	  --runs $(wildcard $(PAPER_DIGESTS))
+	  --runs $(DONE_DIGESTS)
 	$(PY) $(ROOT)/tools/paper-tables.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
 	  --t-end $(T_END) --settle '$(SETTLE)' --settle-after '$(SETTLE_AFTER)' --command "$(PAPER_CMD)" \
-	  --notes $(PAPER_NOTES) --runs $(wildcard $(PAPER_DIGESTS)) --missing $(MISSING_RUNS)
+	  --notes $(PAPER_NOTES) --runs $(DONE_DIGESTS) --missing $(MISSING_RUNS)
 	@if [ -n "$(strip $(MISSING_RUNS))" ]; then echo "paper: runs not yet complete: $(MISSING_RUNS)"; fi
 
 # One run's digest and the rebuilt report in one commit of those paths only.

@@ -153,10 +153,15 @@ PY
   assert_clean_failure 1 collide out.h5 "filling factor"
 }
 
-@test "the stop criterion ends a run once the fragment census is unchanged" {
+# A body at rest under the settle stop (census every 2 ms, 6 ms unchanged); extra --set options in "$@".
+settle_at_rest() {
   mkgrid --config "$SCENES/small.toml" "${TINY[@]}" --set projectile.velocity=0 -o rest.h5 --quiet
   run collide rest.h5 -o out.h5 --quiet --set run.t_end=1 --set run.stop_when_settled=true \
-    --set run.census_interval=0.002 --set run.settle_time=0.006
+    --set run.census_interval=0.002 --set run.settle_time=0.006 "$@"
+}
+
+@test "the stop criterion ends a run once the fragment census is unchanged" {
+  settle_at_rest
   assert_success
   run $PY - <<'PY'
 import h5py
@@ -171,9 +176,7 @@ PY
 }
 
 @test "the settle stop waits for run.settle_after, with the census taken from the start" {
-  mkgrid --config "$SCENES/small.toml" "${TINY[@]}" --set projectile.velocity=0 -o rest.h5 --quiet
-  run collide rest.h5 -o out.h5 --quiet --set run.t_end=1 --set run.stop_when_settled=true \
-    --set run.census_interval=0.002 --set run.settle_time=0.006 --set run.settle_after=0.02
+  settle_at_rest --set run.settle_after=0.02
   assert_success
   run $PY - <<'PY'
 import h5py
