@@ -7,8 +7,10 @@
 # docs/bench/step.md sets, in one run on the paper scene and two threads, the
 # step of the baseline collide (BENCH_BASELINE: Heun's two force evaluations
 # and the pair loop before the leapfrog; built from that commit into
-# build/baseline/) beside today's, with Heun and with the leapfrog, and the
-# plain gather micro-kernel of the same pair physics (bench/pairkernel.cpp).
+# build/baseline/ and run on that commit's own paper scene, which has no
+# Balsara switch) beside today's: Heun, the leapfrog without the switch, and
+# the default (the leapfrog with Balsara's switch), and the plain gather
+# micro-kernel of the same pair physics (bench/pairkernel.cpp).
 # ==============================================================================
 
 BENCH_DIR      := $(DOCS)/bench
@@ -35,23 +37,26 @@ $(BENCH_DIR)/sphbench_%.txt: $(BIN)/sphbench scenes/paper.toml
 	  OMP_NUM_THREADS=$(thr) $(BIN)/sphbench --config scenes/paper.toml $(res_set_$(res)) --steps $(BENCH_STEPS); } > $@.part
 	mv $@.part $@
 
-# The baseline sphbench, built from its commit's own sources.
-$(BENCH_BASE_DIR)/bin/sphbench:
-	rm -rf $(BENCH_BASE_DIR) && mkdir -p $(BENCH_BASE_DIR)
-	git -C $(ROOT) archive $(BENCH_BASELINE) | tar -x -C $(BENCH_BASE_DIR)
-	$(MAKE) -C $(BENCH_BASE_DIR) -j2 VERSION=$(BENCH_BASELINE) bin/sphbench
+# A former sphbench, built from its commit's own sources.
+$(ROOT)/build/baseline/%/bin/sphbench:
+	rm -rf $(ROOT)/build/baseline/$* && mkdir -p $(ROOT)/build/baseline/$*
+	git -C $(ROOT) archive $* | tar -x -C $(ROOT)/build/baseline/$*
+	$(MAKE) -C $(ROOT)/build/baseline/$* -j2 VERSION=$* bin/sphbench
 
 $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 	@mkdir -p $(@D)
 	$(CXX) -O3 -march=native -fopenmp -std=c++17 $< -o $@
 
-# One run, back to back on the same machine: baseline, Heun, leapfrog, kernel.
-$(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench $(ROOT)/build/bench/pairkernel scenes/paper.toml
+# One run, back to back on the same machine: baseline, Heun, the
+# leapfrog without and with the switch, kernel.
+$(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
+                           $(ROOT)/build/bench/pairkernel scenes/paper.toml
 	@mkdir -p $(@D)
 	{ $(call bench_head,make bench (baseline $(BENCH_BASELINE), 2 threads)); \
-	  echo "== baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  echo "== baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --config $(BENCH_BASE_DIR)/pipelines/scenes/paper.toml --steps $(BENCH_STEPS); \
 	  echo "== heun"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set integrator.scheme=heun; \
-	  echo "== leapfrog"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  echo "== noswitch"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=none; \
+	  echo "== default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
 	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; } > $@.part
 	mv $@.part $@
 
