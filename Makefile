@@ -22,7 +22,7 @@ TEST_SRC := $(wildcard tests/unit/*.cpp)
 TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=build/tests/%.o)
 LIBA     := build/libdustsph.a
 
-.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold
+.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation
 all: $(TOOLS)
 
 deps:
@@ -74,7 +74,7 @@ demo: deps
 	@$(MAKE) --no-print-directory all
 	pipelines/demo.sh
 
-validate bench paper accuracy initial outcome threshold stability: deps
+validate bench paper accuracy initial outcome threshold stability dissipation: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory -C pipelines $@
 

@@ -135,6 +135,7 @@ $(VAL_DIR)/compaction.json: $(VAL)/compaction.toml $(BIN)/mkgrid $(BIN)/collide
 include paper.mk
 include outcome.mk
 include threshold.mk
+include dissipation.mk
 include bench.mk
 
 # ==============================================================================

@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""Where the impact energy goes, homogeneous against clumpy bodies.
+
+For each run (a collide output with snapshots) and each of its snapshots:
+  E_int    the kinetic energy in the centre-of-mass frame [J]
+           (sum m |v - v_cm|^2 / 2; the motion left to pull the body apart)
+  div, curl  the particle means of |div v| and |curl v| [1/s], from the raw
+           SPH velocity gradient of MODEL.md Sect. 4 (cubic spline of
+           support h, V_b = m_b / rho_b), as collide's Balsara pass sums them
+  f_div    Balsara's factor f = |div v| / (|div v| + |curl v|) averaged with
+           the weight |div v|, i.e. where the viscosity could act (collide's
+           floor 1e-4 c/h, well under 1/s here, is left out)
+  dV/V0    the volume change sum m/rho against the start (compaction < 0)
+  yielded  the fraction of particles on the yield surface at that step
+           (collide's /log/n_yielded, the logged step nearest in time)
+and, at the end of the run, E_int from every logged step and m1/m_tot (fof
+and fourpop on the final state). Writes a CSV and a Markdown table.
+
+usage: dissipation.py --bin BIN --csv OUT.csv --md OUT.md [--notes TEXT.md] LABEL=RUNDIR ...
+RUNDIR holds start.h5 (the collide input), final.h5 and final.snapNNN.h5.
+"""
+import argparse
+import csv
+import glob
+import os
+import subprocess
+
+import h5py
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+def e_int(m, v):
+    vcm = (m[:, None] * v).sum(0) / m.sum()
+    return 0.5 * (m * ((v - vcm) ** 2).sum(1)).sum()
+
+
+def velocity_gradient_measures(f):
+    """Particle arrays of |div v| and |curl v| of one open snapshot."""
+    h = float(f.attrs["smoothing_length"])
+    p = f["particles"]
+    x, v, m, rho = p["position"][:], p["velocity"][:], p["mass"][:], p["density"][:]
+    vol = m / rho
+    i, j = cKDTree(x).query_pairs(h, output_type="ndarray").T
+    d = x[i] - x[j]
+    r = np.linalg.norm(d, axis=1)
+    q = r / h
+    # cubic spline of support h (Monaghan & Lattanzio 1985): dW/dq; grad_a W_ab = F x_ab
+    dwdq = np.where(q < 0.5, 18 * q**2 - 12 * q, -6 * (1 - q) ** 2) * 8 / (np.pi * h**3)
+    F = dwdq / (h * r)
+    u = v[i] - v[j]                       # v_ab
+    udx = (u * d).sum(1)
+    cr = np.cross(u, d)
+    n = len(m)
+    div = np.zeros(n)                     # div v_a = -sum_b V_b F_ab v_ab . x_ab (symmetric in a, b)
+    np.add.at(div, i, -vol[j] * F * udx)
+    np.add.at(div, j, -vol[i] * F * udx)
+    curl = np.zeros((n, 3))               # curl v_a = sum_b V_b F_ab v_ab x x_ab (symmetric too)
+    for k in range(3):
+        np.add.at(curl[:, k], i, vol[j] * F * cr[:, k])
+        np.add.at(curl[:, k], j, vol[i] * F * cr[:, k])
+    return np.abs(div), np.linalg.norm(curl, axis=1)
+
+
+def snapshot_row(label, path, vol0, log):
+    with h5py.File(path) as f:
+        t = float(f.attrs["time"])
+        p = f["particles"]
+        m, v, rho = p["mass"][:], p["velocity"][:], p["density"][:]
+        adiv, acurl = velocity_gradient_measures(f)
+    fb = adiv / np.maximum(adiv + acurl, 1e-300)
+    k = int(np.argmin(np.abs(log["time"] - t)))
+    return {"run": label, "time": "%.4g" % t, "E_int": "%.4g" % e_int(m, v),
+            "mean_div": "%.4g" % adiv.mean(), "mean_curl": "%.4g" % acurl.mean(),
+            "f_div": "%.3f" % ((fb * adiv).sum() / adiv.sum()),
+            "dV_over_V0": "%.4f" % ((m / rho).sum() / vol0 - 1),
+            "yielded": "%.3f" % (log["n_yielded"][k] / len(m))}
+
+
+def final_m1(bin_dir, run):
+    frag, pop = os.path.join(run, "final.fof.h5"), os.path.join(run, "final.pop.h5")
+    subprocess.run([os.path.join(bin_dir, "fof"), "--force", "--quiet", os.path.join(run, "final.h5"), "-o", frag],
+                   check=True)
+    subprocess.run([os.path.join(bin_dir, "fourpop"), "--force", "--quiet", frag, "-o", pop], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with h5py.File(pop) as f:
+        return float(f.attrs["m1"]), int(f.attrs["N_pw"]), int(f.attrs["N_sr"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--csv", required=True)
+    ap.add_argument("--md", required=True)
+    ap.add_argument("--notes", help="Markdown put before the tables (the page's text)")
+    ap.add_argument("runs", nargs="+", help="LABEL=RUNDIR")
+    a = ap.parse_args()
+    rows, ends = [], []
+    for spec in a.runs:
+        label, run = spec.split("=", 1)
+        with h5py.File(os.path.join(run, "start.h5")) as f:
+            vol0 = (f["particles/mass"][:] / f["particles/density"][:]).sum()
+        with h5py.File(os.path.join(run, "final.h5")) as f:
+            g = f["log"]
+            log = {k: g[k][:] for k in ("time", "kinetic_energy", "momentum", "n_yielded")}
+            mtot = f["particles/mass"][:].sum()
+            version = next((str(f["provenance"][k].attrs.get("version", "?")) for k in f["provenance"]
+                            if k.endswith("collide")), "?")
+        for s in sorted(glob.glob(os.path.join(run, "final.snap[0-9][0-9][0-9].h5"))) + [os.path.join(run, "final.h5")]:
+            rows.append(snapshot_row(label, s, vol0, log))
+        pcm = np.linalg.norm(log["momentum"], axis=1) if np.ndim(log["momentum"]) == 2 else np.abs(log["momentum"])
+        eint_log = log["kinetic_energy"] - pcm**2 / (2 * mtot)
+        m1, npw, nsr = final_m1(a.bin, run)
+        ends.append((label, log["time"], eint_log, m1 / mtot, npw, nsr, version))
+    tmp = a.csv + ".part"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, a.csv)
+
+    out = ["| run | t (s) | E_int (J) | mean abs(div v) (1/s) | mean abs(curl v) (1/s) | Balsara f, div-weighted | dV/V0 | yielded |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % tuple(r.values()))
+    out += ["", "At the end of each run (E_int from collide's log; m1/m_tot from fof and fourpop on the final state):", "",
+            "| run | E_int at 0.01 / 0.02 / 0.05 / 0.1 s (J) | E_int at the end (J) | m1/m_tot | N_pw | N_sr | collide |",
+            "|---|---|---|---|---|---|---|"]
+    for label, t, e, frac, npw, nsr, version in ends:
+        at = [e[min(np.searchsorted(t, x), len(t) - 1)] for x in (0.01, 0.02, 0.05, 0.1)]
+        out.append("| %s | %s | %.3g | %.3f | %d | %d | %s |" % (label, " / ".join("%.3g" % x for x in at), e[-1],
+                                                              frac, npw, nsr, version))
+    head = open(a.notes).read().rstrip() + "\n\n" if a.notes else ""
+    tmp = a.md + ".part"
+    with open(tmp, "w") as f:
+        f.write(head + "\n".join(out) + "\n")
+    os.replace(tmp, a.md)
+
+
+if __name__ == "__main__":
+    main()
