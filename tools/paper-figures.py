@@ -202,9 +202,11 @@ def main():
             xs = np.arange(len(sigmas))
             bottom_o = np.zeros(len(sigmas))
             bottom_p = np.zeros(len(sigmas))
+            have = np.zeros(len(sigmas), dtype=bool)  # the runs that are complete
             for (mq, eq, name), colr in zip(POPS, COLOURS):
                 q = mq if kind == "m" else eq
                 ours = np.array([stat(q, s, v)[0] for s in sigmas]) / norm
+                have |= ~np.isnan(ours)
                 err = np.array([stat(q, s, v)[1] for s in sigmas]) / norm
                 pap = np.array([paper.get((round(s, 6), round(v, 6)), {}).get(q, np.nan) for s in sigmas]) / norm_p
                 ax.bar(xs - 0.2, ours, 0.38, bottom=bottom_o, color=colr, label=name,
@@ -213,7 +215,9 @@ def main():
                        edgecolor=colr)
                 bottom_o += np.nan_to_num(ours)
                 bottom_p += np.nan_to_num(pap)
-            summary.append((v, bottom_o[0], bottom_o[-1]))
+            # the sum at the smallest and the largest phi_sigma with a complete run
+            done = [k for k in range(len(sigmas)) if have[k]]
+            summary.append((v, [(sigmas[k], bottom_o[k]) for k in done[:1] + done[1:][-1:]]))
             ax.set_xticks(xs)
             ax.set_xticklabels(["%g" % s for s in sigmas])
             ax.set_ylabel(norm_text)
@@ -230,11 +234,14 @@ def main():
     notes[4] = ("**Fig. 4** (population masses). The paper: m1, m2, m_pw, m_sr stacked, over m_tot, against phi_sigma; "
                 "m1 and m2 shrink and m_pw and m_sr grow with phi_sigma, at 10 m/s from phi_sigma = 0.02 on. "
                 "Ours beside the paper's (hatched): m1 / m_tot = %s." %
-                "; ".join("v0 %g: %s" % (v, ", ".join("%.3f" % x for x in m1_frac[v])) for v in vels))
+                "; ".join("v0 %g: %s" % (v, ", ".join("–" if np.isnan(x) else "%.3f" % x for x in m1_frac[v]))
+                          for v in vels))
     esum = stacked(5, "E", "E / E_init")
     notes[5] = ("**Fig. 5** (population energies). The paper: E1, E2, E_pw, E_sr over E_init = m_p v0^2 / 2, stacked; "
                 "the sum grows with phi_sigma, the sub-resolution share most. Ours beside the paper's (hatched): "
-                "E_tot / E_init from %s." % "; ".join("%.3f to %.3f at v0 %g" % (lo, hi, v) for v, lo, hi in esum))
+                "E_tot / E_init %s." % "; ".join(
+                    "at v0 %g: %s" % (v, " to ".join("%.3f (phi_sigma %g)" % (e, s) for s, e in ends) if ends else "no run")
+                    for v, ends in esum))
 
     # --- Fig. 6: cumulative mass against the fragments' mean filling factor, with the
     # paper's mark: "in most cases more than 85 % of the fragment mass" at phi >~ 0.42
