@@ -22,8 +22,8 @@ RUNDIR holds start.h5 (the collide input), final.h5 and final.snapNNN.h5.
 import argparse
 import csv
 import glob
+import importlib.util
 import os
-import subprocess
 
 import h5py
 import numpy as np
@@ -45,7 +45,8 @@ def velocity_gradient_measures(f):
     d = x[i] - x[j]
     r = np.linalg.norm(d, axis=1)
     q = r / h
-    # cubic spline of support h (Monaghan & Lattanzio 1985): dW/dq; grad_a W_ab = F x_ab
+    # the cubic spline of support h (MODEL.md Sect. 4, lib/kernel.hpp; Monaghan & Lattanzio 1985):
+    # W = 8/(pi h^3) (1 - 6q^2 + 6q^3) for q <= 1/2, 8/(pi h^3) 2 (1 - q)^3 below 1; grad_a W_ab = F x_ab
     dwdq = np.where(q < 0.5, 18 * q**2 - 12 * q, -6 * (1 - q) ** 2) * 8 / (np.pi * h**3)
     F = dwdq / (h * r)
     u = v[i] - v[j]                       # v_ab
@@ -77,14 +78,13 @@ def snapshot_row(label, path, vol0, log):
             "yielded": "%.3f" % (log["n_yielded"][k] / len(m))}
 
 
-def final_m1(bin_dir, run):
-    frag, pop = os.path.join(run, "final.fof.h5"), os.path.join(run, "final.pop.h5")
-    subprocess.run([os.path.join(bin_dir, "fof"), "--force", "--quiet", os.path.join(run, "final.h5"), "-o", frag],
-                   check=True)
-    subprocess.run([os.path.join(bin_dir, "fourpop"), "--force", "--quiet", frag, "-o", pop], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with h5py.File(pop) as f:
-        return float(f.attrs["m1"]), int(f.attrs["N_pw"]), int(f.attrs["N_sr"])
+def outcome_tool():
+    """tools/outcome-vs-time.py as a module: its fof + fourpop of a snapshot."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "outcome-vs-time.py")
+    spec = importlib.util.spec_from_file_location("outcome_vs_time", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def main():
@@ -95,6 +95,7 @@ def main():
     ap.add_argument("--notes", help="Markdown put before the tables (the page's text)")
     ap.add_argument("runs", nargs="+", help="LABEL=RUNDIR")
     a = ap.parse_args()
+    populations = outcome_tool().populations
     rows, ends = [], []
     for spec in a.runs:
         label, run = spec.split("=", 1)
@@ -110,8 +111,9 @@ def main():
             rows.append(snapshot_row(label, s, vol0, log))
         pcm = np.linalg.norm(log["momentum"], axis=1) if np.ndim(log["momentum"]) == 2 else np.abs(log["momentum"])
         eint_log = log["kinetic_energy"] - pcm**2 / (2 * mtot)
-        m1, npw, nsr = final_m1(a.bin, run)
-        ends.append((label, log["time"], eint_log, m1 / mtot, npw, nsr, version))
+        pop = populations(a.bin, os.path.join(run, "final.h5"), run)
+        ends.append((label, log["time"], eint_log, pop["m1"] / pop["m_tot"], int(pop["N_pw"]), int(pop["N_sr"]),
+                     version))
     tmp = a.csv + ".part"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
