@@ -93,6 +93,7 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
   if (sort) {  // re-sort the arrays by cell once a step, for locality
     p.permute(grid_.order(), scratch_);
     if (ip_.leapfrog) permute_half_step(grid_.order());
+    if (k.av_switch.size() == p.size()) permute_array(k.av_switch, grid_.order(), scratch_);
     grid_.mark_permuted();
   }
   r.seconds_search += seconds_since(t0);
@@ -111,7 +112,7 @@ StepResult Integrator::step(Particles& p, double dt_limit) {
 namespace {
 // The arrays of a set of rates that the leapfrog carries, with their units.
 template <class R, class V>
-std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph) {
+std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch) {
   std::vector<CarriedArray<V>> out;
   const char* axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], "m/s^2", &k.dvel[d]});
@@ -120,25 +121,31 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph) {
   out.push_back({"drho", "kg/m^3/s", &k.drho});
   for (int c = 0; c < 6; ++c) out.push_back({"dS_" + std::to_string(c), "Pa/s", &k.dS[c]});
   out.push_back({"signal", "m/s", &k.signal});
+  if (lagged_switch) out.push_back({"av_switch", "1", &k.av_switch});
   return out;
 }
 }  // namespace
 
 std::vector<CarriedArray<const std::vector<double>>> Integrator::carried() const {
   if (!carried_) return {};
-  return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph());
+  return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph(), solver_->params().lagged_switch);
 }
 
 bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
                                  std::size_t n) {
   carried_ = false;
   if (!ip_.leapfrog) return false;
+  const bool lagged = solver_->params().lagged_switch;
   k1_.resize(n, solver_->xsph());
-  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph())) {
+  if (lagged) k1_.av_switch.resize(n);
+  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph(), lagged)) {
     const std::vector<double>* src = nullptr;
     for (const auto& a : arrays)
       if (a.first == c.name) src = &a.second;
-    if (!src || src->size() != n) return false;
+    if (!src || src->size() != n) {
+      k1_.av_switch.clear();  // the first evaluation then runs the switch's pass
+      return false;
+    }
     *c.data = *src;
   }
   carried_ = true;

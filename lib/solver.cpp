@@ -34,7 +34,7 @@ class SolverImpl final : public Solver {
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
            (Xsph ? ", XSPH" : "") + (Correct ? ", corrected velocity gradient" : "") +
-           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? ", Balsara switch" : "");
+           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? (params_.lagged_switch ? ", Balsara switch (lagged by one step)" : ", Balsara switch") : "");
   }
 
  private:
@@ -66,8 +66,8 @@ std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& w
   const std::string grad = scene.string("sph.gradient_correction");
   const std::string cont = scene.string("sph.continuity");
   const bool viscosity = sp.alpha > 0 || sp.beta > 0;
-  Flags f{viscosity, sp.art_eps > 0, sp.xsph > 0, grad == "velocity", cont == "mass",
-          viscosity && scene.string("sph.av_switch") == "balsara"};
+  const std::string sw = scene.string("sph.av_switch");
+  Flags f{viscosity, sp.art_eps > 0, sp.xsph > 0, grad == "velocity", cont == "mass", viscosity && sw != "none"};
   return dispatch<Law>(std::move(law), sp, what, f);
 }
 
@@ -83,6 +83,12 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   sp.xsph = scene.real("sph.xsph");
   sp.dx = dx;
   sp.yield_limited_rates = scene.string("integrator.scheme") == "leapfrog";
+  // The lagged switch carries each particle's factor from one step's force
+  // evaluation to the next, which only the leapfrog's one evaluation a step
+  // defines (Heun's two would each lag the other).
+  sp.lagged_switch = scene.string("sph.av_switch") == "balsara_lagged";
+  if (sp.lagged_switch && !sp.yield_limited_rates)
+    throw Error("sph.av_switch = \"balsara_lagged\" needs integrator.scheme = \"leapfrog\"", scene.origin("sph.av_switch"));
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.origin("sph.artificial_stress"));
   const std::string model = scene.string("material.model");

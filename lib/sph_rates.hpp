@@ -27,7 +27,11 @@
 //                   f = |div v| / (|div v| + |curl v| + 1e-4 c/h), so that
 //                   it acts in compression and not in shear; div v and
 //                   curl v come from a velocity-gradient pass before the
-//                   pair loop (the same stage's velocities).
+//                   pair loop (the same stage's velocities). With
+//                   SphParams::lagged_switch the factors come instead from
+//                   the previous evaluation's raw velocity gradient, which
+//                   the pair loop sums anyway (Rates::av_switch), and the
+//                   pass runs only when there is none (the first step).
 #pragma once
 #include <Eigen/Dense>
 #if defined(__AVX512F__)
@@ -54,6 +58,9 @@ struct SphParams {
   // the stored S lies outside it: the leapfrog's one evaluation is on a
   // predicted state that the end-of-step commit has not limited.
   bool yield_limited_rates = false;
+  // Balsara's factors from the previous evaluation (Rates::av_switch) rather
+  // than from a pass of their own (sph.av_switch = "balsara_lagged").
+  bool lagged_switch = false;
 };
 
 // Time derivatives of the state, and what the step-size control needs.
@@ -63,6 +70,10 @@ struct Rates {
   std::vector<double> drho;                 // [kg/m^3/s]
   std::array<std::vector<double>, 6> dS;    // [Pa/s]
   std::vector<double> signal;               // c_L + viscous signal speed [m/s]
+  // Lagged switch only: Balsara's factor f_a [1] from this evaluation's raw
+  // velocity gradient, the factor of the next evaluation. The integrator
+  // permutes it with the particles and carries it through a checkpoint.
+  std::vector<double> av_switch;
   std::size_t interactions = 0;             // pairs evaluated (a, b), b != a
   void resize(std::size_t n, bool xsph) {
     for (auto& c : dvel) c.resize(n);
@@ -296,7 +307,16 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     }
   }
 
-  if (Switch) balsara_factors(p, grid, reach, sp.h, s);
+  // The factors this evaluation applies: the previous evaluation's (lagged
+  // switch), or the pass's on the current velocities.
+  const bool lagged = Switch && sp.lagged_switch;
+  if (Switch) {
+    if (lagged && out.av_switch.size() == n)
+      s.av_switch.swap(out.av_switch);
+    else
+      balsara_factors(p, grid, reach, sp.h, s);
+  }
+  if (lagged) out.av_switch.resize(n);
 
   const CubicSpline kernel(sp.h);
   const double h = sp.h, h2 = h * h, eta2 = 0.01 * h2;
@@ -397,6 +417,12 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           }
         }
         double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};
+        if (lagged) {  // the next evaluation's factor, from the raw gradient: div v = tr G, curl v = (G_zy - G_yz, ...)
+          const double adiv = std::abs(G0 + G4 + G8);
+          const double cx = G7 - G5, cy = G2 - G6, cz = G3 - G1;
+          const double acurl = std::sqrt(cx * cx + cy * cy + cz * cz);
+          out.av_switch[a] = adiv / (adiv + acurl + 1e-4 * ca / h);
+        }
         if (Correct) correct_gradient(M0, M1, M2, M3, M4, M5, G);
         out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
         if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,

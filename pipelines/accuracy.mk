@@ -57,9 +57,11 @@ ACC_COLL_TDX := 15.6e-3
 ACC_COLL_T   := 0.04
 
 # the same collision with Heun's scheme, the former default, and with the
-# square-root limiter (a radial return onto the yield surface): their
-# time-step ladders only, against the leapfrog's
-ACC_SCENES := wave compaction rings spin spin0 collision collisionheun collisionsqrt
+# square-root limiter (a radial return onto the yield surface), and with
+# Balsara's switch lagged by one step (sph.av_switch = balsara_lagged, the
+# switch without a pass of its own): their time-step ladders only, against
+# the leapfrog's
+ACC_SCENES := wave compaction rings spin spin0 collision collisionheun collisionsqrt collisionlagged
 ACC_PAIRS_wave       := $(call acc_pairs2,$(ACC_WAVE_DX),$(ACC_WAVE_TDX),$(ACC_WAVE_FS2))
 ACC_PAIRS_compaction := $(call acc_pairs,$(ACC_COMP_DX),$(ACC_COMP_TDX))
 ACC_PAIRS_rings      := $(call acc_pairs,$(ACC_RINGS_DX),$(ACC_RINGS_TDX))
@@ -68,6 +70,7 @@ ACC_PAIRS_spin0      := $(foreach f,$(ACC_FACTORS),$(ACC_SPIN_TDX)_$(f))
 ACC_PAIRS_collision  := $(call acc_pairs,$(ACC_COLL_DX),$(ACC_COLL_TDX))
 ACC_PAIRS_collisionheun := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
 ACC_PAIRS_collisionsqrt := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
+ACC_PAIRS_collisionlagged := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
 ACC_JSON := $(foreach s,$(ACC_SCENES),$(foreach p,$(ACC_PAIRS_$(s)),$(ACC_DIR)/$(s)_$(p).json))
 
 ACC_FIGS := $(filter-out %_spin0.png,$(ACC_SCENES:%=$(DOCS)/figures/accuracy_%.png)) $(DOCS)/figures/accuracy_spin0.png
@@ -159,3 +162,5 @@ $(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_RUN,collisionheun,
   --set integrator.scheme=heun)))
 $(foreach p,$(ACC_PAIRS_collisionsqrt),$(eval $(call ACC_COLL_RUN,collisionsqrt,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
   --set material.yield_limiter=sqrt)))
+$(foreach p,$(ACC_PAIRS_collisionlagged),$(eval $(call ACC_COLL_RUN,collisionlagged,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
+  --set sph.av_switch=balsara_lagged)))

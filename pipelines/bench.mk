@@ -9,7 +9,8 @@
 # and the pair loop before the leapfrog; built from that commit into
 # build/baseline/ and run on that commit's own paper scene, which has no
 # Balsara switch) beside today's: Heun, the leapfrog without the switch, and
-# the default (the leapfrog with Balsara's switch), and the plain gather
+# the default (the leapfrog with Balsara's switch), the switch lagged by one
+# step (sph.av_switch = balsara_lagged: no pass of its own), and the plain gather
 # micro-kernel of the same pair physics (bench/pairkernel.cpp).
 # ==============================================================================
 
@@ -48,7 +49,7 @@ $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 	$(CXX) -O3 -march=native -fopenmp -std=c++17 $< -o $@
 
 # One run, back to back on the same machine: baseline, Heun, the
-# leapfrog without and with the switch, kernel.
+# leapfrog without and with the switch, the lagged switch, kernel.
 $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
                            $(ROOT)/build/bench/pairkernel scenes/paper.toml
 	@mkdir -p $(@D)
@@ -57,6 +58,7 @@ $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
 	  echo "== heun"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set integrator.scheme=heun; \
 	  echo "== noswitch"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=none; \
 	  echo "== default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  echo "== lagged"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=balsara_lagged; \
 	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; } > $@.part
 	mv $@.part $@
 

@@ -11,8 +11,9 @@ Subcommands:
   fit X Y                           slope of log Y against log X (prints it)
 
 SCENE is wave, compaction, rings, spin, spin0, collision, collisionheun (the
-collision run with integrator.scheme = heun) or collisionsqrt (with
-material.yield_limiter = sqrt). In a scene's rows, the
+collision run with integrator.scheme = heun), collisionsqrt (with
+material.yield_limiter = sqrt) or collisionlagged (with sph.av_switch =
+balsara_lagged). In a scene's rows, the
 resolution ladder is the set of runs that share the time-step factor used at
 the most resolutions, the time-step ladder the set that shares the dx run
 with the most factors. An error is measured against the exact answer where
@@ -175,7 +176,7 @@ def q_collision(args, out):
 
 MEASURE = {"wave": q_wave, "compaction": q_compaction, "rings": q_rings, "spin": q_spin, "spin0": q_spin,
            "collision": q_collision, "collisionheun": q_collision,
-           "collisionsqrt": q_collision}
+           "collisionsqrt": q_collision, "collisionlagged": q_collision}
 
 
 def cmd_measure(args):
@@ -205,17 +206,20 @@ PRIMARY = {"wave": ("speed", "P-wave speed", True), "compaction": ("phi_over_nom
            "spin0": ("L_drift", "L_z(t_end)/L_z(0) - 1, shear modulus 0", False),
            "collision": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
            "collisionheun": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
-           "collisionsqrt": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
+           "collisionsqrt": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
+           "collisionlagged": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
 SECONDARY = {"wave": [], "compaction": [("phi_centre", False), ("axial_stress", True), ("p_over_Sigma_minus_1", False)],
              "rings": [("v_rel_final", True)], "spin": [("E_kin_ratio", False)], "spin0": [("E_kin_ratio", False)],
              "collision": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
              "collisionheun": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
-             "collisionsqrt": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
+             "collisionsqrt": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
+             "collisionlagged": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
 TITLES = {"wave": "Elastic P-wave speed", "compaction": "Compaction between pistons", "rings": "Rubber rings' rebound",
           "spin": "Angular momentum of a rotating sphere",
           "spin0": "The rotating sphere without shear stress (central forces)", "collision": "The paper's collision (12.5 m/s, phi_sigma 0.03)",
           "collisionheun": "The paper's collision with Heun's scheme (integrator.scheme = heun, the former default)",
-          "collisionsqrt": "The paper's collision with the square-root limiter (material.yield_limiter = sqrt)"}
+          "collisionsqrt": "The paper's collision with the square-root limiter (material.yield_limiter = sqrt)",
+          "collisionlagged": "The paper's collision with Balsara's switch lagged by one step (sph.av_switch = balsara_lagged)"}
 
 
 def ladders(rows):

@@ -270,3 +270,46 @@ for name in ("corr.h5", "mass.h5", "bals.h5"):
 PY
   assert_success
 }
+
+@test "the lagged switch: says so, same bits on 1 and 2 threads, resumes bit for bit, differs from the pass by a first-order time error, leapfrog only" {
+  make_input
+  LAG=(--set sph.av_switch=balsara_lagged)
+  run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${LAG[@]}"
+  assert_success
+  assert_output --partial "Balsara switch (lagged by one step)"
+  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${LAG[@]}"
+  run h5diff one.h5 two.h5 /particles
+  assert_success
+  run --separate-stderr collide in.h5 -o part.h5 --quiet "${LAG[@]}" --set run.max_steps=7
+  assert_failure 1
+  run $PY -c 'import h5py; f = h5py.File("part.checkpoint.h5"); s = f["integrator/av_switch"][:]; assert ((s >= 0) & (s <= 1)).all(), s; print(s.mean())'
+  assert_success
+  run collide in.h5 -o part.h5 --quiet "${LAG[@]}" --resume
+  assert_success
+  run h5diff one.h5 part.h5 /particles
+  assert_success
+  HALF=(--set integrator.courant=0.15 --set integrator.force_factor=0.15)
+  collide in.h5 -o exact.h5 --quiet
+  collide in.h5 -o exact_half.h5 --quiet "${HALF[@]}"
+  collide in.h5 -o lag_half.h5 --quiet "${LAG[@]}" "${HALF[@]}"
+  run $PY - <<'PY'
+import h5py, numpy as np
+def pos(path):  # in id order: the particles are sorted by cell
+    f = h5py.File(path)
+    return f["particles/position"][:][np.argsort(f["particles/id"][:])]
+def rms(a, b):
+    return np.sqrt((np.sum((pos(a) - pos(b))**2, axis=1)).mean())
+lag, time_err, lag_half = rms("one.h5", "exact.h5"), rms("exact.h5", "exact_half.h5"), rms("lag_half.h5", "exact_half.h5")
+print(lag, time_err, lag_half)
+# The lag is an error of the time integration: at the default step it is of
+# the size of the scheme's own (measured: 7.0e-6 against 8.8e-6 m rms), and
+# it halves with the step (3.3e-6 m), i.e. it is of first order in dt.
+assert 0 < lag < 1.5 * time_err, (lag, time_err)
+assert lag_half < 0.7 * lag, (lag_half, lag)
+PY
+  assert_success
+  run collide in.h5 -o heun.h5 --quiet "${LAG[@]}" --set integrator.scheme=heun
+  assert_failure 1
+  assert_output --partial "needs integrator.scheme"
+  assert_file_not_exists heun.h5
+}

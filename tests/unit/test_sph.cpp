@@ -241,6 +241,44 @@ TEST(SphRates, BalsaraSwitchIsOneInCompressionAndZeroInRotation) {
   EXPECT_NEAR(balsara_factor(p)[a], 0.5, 0.01);
 }
 
+TEST(SphRates, LaggedSwitchFactorIsThePassFactorOfTheSameState) {
+  // The factor the pair loop leaves for the next evaluation (the lagged
+  // switch) is the one the switch's own pass computes on the same state: the
+  // same sums (tr G and the antisymmetric part of the raw gradient), summed
+  // in another order. A first evaluation without factors runs the pass.
+  Rng rng(5);
+  Particles p = lattice_block(10);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) {
+      p.pos[d][a] += 0.2 * kDx * (rng.uniform() - 0.5);
+      p.vel[d][a] = -150.0 * p.pos[d][a] + 80.0 * p.pos[(d + 1) % 3][a] + 0.5 * (rng.uniform() - 0.5);
+    }
+  ElasticLaw law{1e5, 5e4, kRhoS};
+  SphParams sp;
+  sp.h = kH, sp.dx = kDx, sp.lagged_switch = true;
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  StageScratch s;
+  Rates r;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, sp, s, r);
+  const std::vector<double> pass = s.av_switch;
+  ASSERT_EQ(r.av_switch.size(), p.size());
+  double diff = 0, mean = 0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    diff = std::max(diff, std::abs(r.av_switch[a] - pass[a]));
+    mean += pass[a] / double(p.size());
+  }
+  EXPECT_LT(diff, 1e-12);
+  EXPECT_GT(mean, 0.1);  // not all 0 or all 1
+  EXPECT_LT(mean, 0.9);
+  // The next evaluation applies these factors: with the velocities changed,
+  // its rates are those of the pass's factors of the previous state.
+  Rates again = r;
+  for (std::size_t a = 0; a < p.size(); ++a) p.vel[0][a] += 40.0 * p.pos[1][a];
+  evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, sp, s, again);
+  for (std::size_t a = 0; a < p.size(); ++a) ASSERT_EQ(s.av_switch[a], r.av_switch[a]);
+}
+
 TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
   // The branch-free (and, with AVX-512, vector) selection keeps exactly the
   // candidates b != a with r^2 < h^2, in candidate order, for runs whose
