@@ -81,8 +81,6 @@ th_set_lagged   := --set sph.av_switch=balsara_lagged
 # At half resolution bracketed between 10 and 16 m/s (the default: 12/13).
 th_args_half_s0_noise := --lo 10 --hi 16
 th_args_half_s0_lagged := --lo 10 --hi 16
-# The default at half resolution, phi_sigma 0.05: 15/16.
-th_args_half_s0.05_lagged := --lo 12 --hi 18
 # A half-resolution row bracketed between 10 and 20 m/s on a 5 m/s grid (12.5 m/s run besides).
 th_args_half_s0_av0.1  := --lo 10 --hi 20 --tol 5
 # Balsara's switch on the leapfrog fragments at 14 m/s at half resolution:
@@ -104,7 +102,7 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                    c0.15 c0.45 heunc0.15 heunc0.45 lfavclassical lfav0.25 lfbalsara lfsqrtlimiter lfmasscont,quarter_s0_$(v)) \
                  quarter_s0_noise quarter_s0_b5mm half_s0_noise quarter_s0_avcl quarter_s0_phi0.30 quarter_s0_phi0.40 quarter_s0_phi0.45 half_s0_avcl \
                  half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heun half_s0_av0.1 half_s0_lfbalsara half_s0_lfavclassical \
-                 quarter_s0_lagged half_s0_lagged half_s0.05_lagged
+                 quarter_s0_lagged half_s0_lagged
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
