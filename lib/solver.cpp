@@ -34,7 +34,8 @@ class SolverImpl final : public Solver {
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
            (Xsph ? ", XSPH" : "") + (Correct ? ", corrected velocity gradient" : "") +
-           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? (params_.lagged_switch ? ", Balsara switch (lagged by one step)" : ", Balsara switch") : "");
+           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? ", Balsara switch" : "") +
+           (Switch && params_.lagged_switch ? " (lagged by one step)" : "");
   }
 
  private:
@@ -86,8 +87,9 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   // The lagged switch carries each particle's factor from one step's force
   // evaluation to the next, which only the leapfrog's one evaluation a step
   // defines (Heun's two would each lag the other).
-  sp.lagged_switch = scene.string("sph.av_switch") == "balsara_lagged";
-  if (sp.lagged_switch && !sp.yield_limited_rates)
+  // Without viscosity there is no switch, and no factor to carry.
+  sp.lagged_switch = scene.string("sph.av_switch") == "balsara_lagged" && (sp.alpha > 0 || sp.beta > 0);
+  if (sp.lagged_switch && scene.string("integrator.scheme") != "leapfrog")
     throw Error("sph.av_switch = \"balsara_lagged\" needs integrator.scheme = \"leapfrog\"", scene.origin("sph.av_switch"));
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.origin("sph.artificial_stress"));

@@ -208,6 +208,15 @@ inline void correct_gradient(double m0, double m1, double m2, double m3, double 
   for (int k = 0; k < 9; ++k) G[k] = out[k];
 }
 
+// Balsara's (1995) factor f = |div v| / (|div v| + |curl v| + 1e-4 c/h)
+// (MODEL.md Sect. 4, Switch above), from div v [1/s], curl v [1/s], the
+// sound speed c [m/s] and h [m]; the 1e-4 c/h keeps it finite at rest.
+inline double balsara_factor(double div, double curl_x, double curl_y, double curl_z, double c, double h) {
+  const double adiv = std::abs(div);
+  const double acurl = std::sqrt(curl_x * curl_x + curl_y * curl_y + curl_z * curl_z);
+  return adiv / (adiv + acurl + 1e-4 * c / h);
+}
+
 // Balsara's (1995) factor f_a for every particle from the raw SPH velocity
 // gradient of MODEL.md Sect. 4 (a gather pass of its own, before the pair loop
 // of evaluate_rates, since the pair loop needs f_b of every neighbour). Only
@@ -251,9 +260,7 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
           curl_y += VF * (uz * dx - ux * dz);
           curl_z += VF * (ux * dy - uy * dx);
         }
-        const double adiv = std::abs(div);
-        const double acurl = std::sqrt(curl_x * curl_x + curl_y * curl_y + curl_z * curl_z);
-        s.av_switch[a] = adiv / (adiv + acurl + 1e-4 * s.bulk_speed[a] / h);
+        s.av_switch[a] = balsara_factor(div, curl_x, curl_y, curl_z, s.bulk_speed[a], h);
       }
     }
   }
@@ -417,12 +424,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           }
         }
         double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};
-        if (lagged) {  // the next evaluation's factor, from the raw gradient: div v = tr G, curl v = (G_zy - G_yz, ...)
-          const double adiv = std::abs(G0 + G4 + G8);
-          const double cx = G7 - G5, cy = G2 - G6, cz = G3 - G1;
-          const double acurl = std::sqrt(cx * cx + cy * cy + cz * cz);
-          out.av_switch[a] = adiv / (adiv + acurl + 1e-4 * ca / h);
-        }
+        // The next evaluation's factor (lagged switch), from the raw gradient:
+        // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
+        if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
         if (Correct) correct_gradient(M0, M1, M2, M3, M4, M5, G);
         out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
         if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,

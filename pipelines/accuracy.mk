@@ -61,16 +61,18 @@ ACC_COLL_T   := 0.04
 # Balsara's switch lagged by one step (sph.av_switch = balsara_lagged, the
 # switch without a pass of its own): their time-step ladders only, against
 # the leapfrog's
-ACC_SCENES := wave compaction rings spin spin0 collision collisionheun collisionsqrt collisionlagged
+ACC_COLL_VARIANTS := collisionheun collisionsqrt collisionlagged
+acc_opt_collisionheun   := --set integrator.scheme=heun
+acc_opt_collisionsqrt   := --set material.yield_limiter=sqrt
+acc_opt_collisionlagged := --set sph.av_switch=balsara_lagged
+ACC_SCENES := wave compaction rings spin spin0 collision $(ACC_COLL_VARIANTS)
 ACC_PAIRS_wave       := $(call acc_pairs2,$(ACC_WAVE_DX),$(ACC_WAVE_TDX),$(ACC_WAVE_FS2))
 ACC_PAIRS_compaction := $(call acc_pairs,$(ACC_COMP_DX),$(ACC_COMP_TDX))
 ACC_PAIRS_rings      := $(call acc_pairs,$(ACC_RINGS_DX),$(ACC_RINGS_TDX))
 ACC_PAIRS_spin       := $(call acc_pairs,$(ACC_SPIN_DX),$(ACC_SPIN_TDX))
 ACC_PAIRS_spin0      := $(foreach f,$(ACC_FACTORS),$(ACC_SPIN_TDX)_$(f))
 ACC_PAIRS_collision  := $(call acc_pairs,$(ACC_COLL_DX),$(ACC_COLL_TDX))
-ACC_PAIRS_collisionheun := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
-ACC_PAIRS_collisionsqrt := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
-ACC_PAIRS_collisionlagged := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))
+$(foreach v,$(ACC_COLL_VARIANTS),$(eval ACC_PAIRS_$(v) := $(call acc_pairs,$(ACC_COLL_TDX),$(ACC_COLL_TDX))))
 ACC_JSON := $(foreach s,$(ACC_SCENES),$(foreach p,$(ACC_PAIRS_$(s)),$(ACC_DIR)/$(s)_$(p).json))
 
 ACC_FIGS := $(filter-out %_spin0.png,$(ACC_SCENES:%=$(DOCS)/figures/accuracy_%.png)) $(DOCS)/figures/accuracy_spin0.png
@@ -158,9 +160,5 @@ $(ACC_DIR)/$(1)_$(2)_$(3).json: $(ACC_DIR)/$(1)_$(2)_$(3)_out.h5 $(ACC)/accuracy
 	  --fourpop $(ACC_DIR)/$(1)_$(2)_$(3)_fourpop.h5 --json $$@
 endef
 $(foreach p,$(ACC_PAIRS_collision),$(eval $(call ACC_COLL_RUN,collision,$(call acc_dx,$(p)),$(call acc_fac,$(p)),)))
-$(foreach p,$(ACC_PAIRS_collisionheun),$(eval $(call ACC_COLL_RUN,collisionheun,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
-  --set integrator.scheme=heun)))
-$(foreach p,$(ACC_PAIRS_collisionsqrt),$(eval $(call ACC_COLL_RUN,collisionsqrt,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
-  --set material.yield_limiter=sqrt)))
-$(foreach p,$(ACC_PAIRS_collisionlagged),$(eval $(call ACC_COLL_RUN,collisionlagged,$(call acc_dx,$(p)),$(call acc_fac,$(p)),\
-  --set sph.av_switch=balsara_lagged)))
+$(foreach v,$(ACC_COLL_VARIANTS),$(foreach p,$(ACC_PAIRS_$(v)),\
+  $(eval $(call ACC_COLL_RUN,$(v),$(call acc_dx,$(p)),$(call acc_fac,$(p)),$(acc_opt_$(v))))))

@@ -175,8 +175,7 @@ def q_collision(args, out):
 
 
 MEASURE = {"wave": q_wave, "compaction": q_compaction, "rings": q_rings, "spin": q_spin, "spin0": q_spin,
-           "collision": q_collision, "collisionheun": q_collision,
-           "collisionsqrt": q_collision, "collisionlagged": q_collision}
+           "collision": q_collision}
 
 
 def cmd_measure(args):
@@ -204,22 +203,21 @@ PRIMARY = {"wave": ("speed", "P-wave speed", True), "compaction": ("phi_over_nom
            "rings": ("restitution", "coefficient of restitution", False),
            "spin": ("L_drift", "L_z(t_end)/L_z(0) - 1", False),
            "spin0": ("L_drift", "L_z(t_end)/L_z(0) - 1, shear modulus 0", False),
-           "collision": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
-           "collisionheun": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
-           "collisionsqrt": ("com_distance", "distance of the bodies' centres of mass at t_end", True),
-           "collisionlagged": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
+           "collision": ("com_distance", "distance of the bodies' centres of mass at t_end", True)}
 SECONDARY = {"wave": [], "compaction": [("phi_centre", False), ("axial_stress", True), ("p_over_Sigma_minus_1", False)],
              "rings": [("v_rel_final", True)], "spin": [("E_kin_ratio", False)], "spin0": [("E_kin_ratio", False)],
-             "collision": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
-             "collisionheun": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
-             "collisionsqrt": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)],
-             "collisionlagged": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
+             "collision": [("m1_over_mtot", False), ("N_pw", False), ("E_kin_ratio", False)]}
 TITLES = {"wave": "Elastic P-wave speed", "compaction": "Compaction between pistons", "rings": "Rubber rings' rebound",
           "spin": "Angular momentum of a rotating sphere",
-          "spin0": "The rotating sphere without shear stress (central forces)", "collision": "The paper's collision (12.5 m/s, phi_sigma 0.03)",
-          "collisionheun": "The paper's collision with Heun's scheme (integrator.scheme = heun, the former default)",
-          "collisionsqrt": "The paper's collision with the square-root limiter (material.yield_limiter = sqrt)",
-          "collisionlagged": "The paper's collision with Balsara's switch lagged by one step (sph.av_switch = balsara_lagged)"}
+          "spin0": "The rotating sphere without shear stress (central forces)", "collision": "The paper's collision (12.5 m/s, phi_sigma 0.03)"}
+# The collision's variants (accuracy.mk: one option each, time-step ladder
+# only): measured, plotted and fitted as the collision.
+COLLISION_VARIANTS = {"collisionheun": "Heun's scheme (integrator.scheme = heun, the former default)",
+                      "collisionsqrt": "the square-root limiter (material.yield_limiter = sqrt)",
+                      "collisionlagged": "Balsara's switch lagged by one step (sph.av_switch = balsara_lagged)"}
+for _name, _what in COLLISION_VARIANTS.items():
+    MEASURE[_name], PRIMARY[_name], SECONDARY[_name] = q_collision, PRIMARY["collision"], SECONDARY["collision"]
+    TITLES[_name] = "The paper's collision with " + _what
 
 
 def ladders(rows):
