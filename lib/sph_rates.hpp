@@ -187,6 +187,34 @@ struct CandidateBuffer {
   }
 };
 
+// Calls f(a, nb, m) for every particle a with the indices nb[0 .. m) of its
+// neighbours b != a closer than sqrt(h2), in candidate order, and returns
+// the number of pairs. The cells are shared among the threads; each particle
+// is visited once, by one thread, so f may write particle a's values.
+template <class F>
+std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int reach, double h2, F&& f) {
+  const auto& order = grid.order();
+  const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
+  std::size_t pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+  {
+    CandidateBuffer cb;
+    NeighbourList nb;
+#pragma omp for schedule(dynamic, 16)
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+      cb.load(grid, c, reach, x, y, z);
+      nb.reserve(cb.size);
+      for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
+        const std::uint32_t a = order[k];
+        const std::size_t m = cb.select(a, x[a], y[a], z[a], h2, x, y, z, nb.index.data());
+        pairs += m;
+        f(a, reinterpret_cast<const std::int32_t*>(nb.index.data()), m);
+      }
+    }
+  }
+  return pairs;
+}
+
 // G <- G M^-1 for the symmetric M (xx xy xz yy yz zz): the kernel-gradient
 // correction of the velocity gradient. Where M is near singular (a particle
 // with few, one-sided neighbours) the raw gradient is kept, with the bounds of
@@ -208,6 +236,28 @@ inline void correct_gradient(double m0, double m1, double m2, double m3, double 
   for (int k = 0; k < 9; ++k) G[k] = out[k];
 }
 
+// The Jaumann rate of the deviatoric stress (MODEL.md Sect. 3),
+//   dS/dt = 2 mu (D - tr(D) I/3) + W S - S W,
+// from the velocity gradient G (G[3 i + j] = dv_i/dx_j [1/s]), 2 mu [Pa] and
+// the S the rates see, f S [Pa] (S indexed by StressComponent, f the yield
+// factor), written to dS [Pa/s].
+inline void jaumann_rate(const double* G, double two_mu, double f, const double* S, double* dS) {
+  // Strain rate D and rotation rate W.
+  const double tr3 = (G[0] + G[4] + G[8]) / 3.0;
+  const double Dxx = G[0] - tr3, Dyy = G[4] - tr3, Dzz = G[8] - tr3;
+  const double Dxy = 0.5 * (G[1] + G[3]), Dxz = 0.5 * (G[2] + G[6]), Dyz = 0.5 * (G[5] + G[7]);
+  const double Wxy = 0.5 * (G[1] - G[3]), Wxz = 0.5 * (G[2] - G[6]), Wyz = 0.5 * (G[5] - G[7]);
+  const double Sxx = f * S[XX], Sxy = f * S[XY], Sxz = f * S[XZ];
+  const double Syy = f * S[YY], Syz = f * S[YZ], Szz = f * S[ZZ];
+  // (W S - S W)_ij with W antisymmetric: W_yx = -W_xy etc.
+  dS[XX] = two_mu * Dxx + 2.0 * (Wxy * Sxy + Wxz * Sxz);
+  dS[YY] = two_mu * Dyy + 2.0 * (-Wxy * Sxy + Wyz * Syz);
+  dS[ZZ] = two_mu * Dzz + 2.0 * (-Wxz * Sxz - Wyz * Syz);
+  dS[XY] = two_mu * Dxy + Wxy * (Syy - Sxx) + Wxz * Syz + Wyz * Sxz;
+  dS[XZ] = two_mu * Dxz + Wxz * (Szz - Sxx) + Wxy * Syz - Wyz * Sxy;
+  dS[YZ] = two_mu * Dyz + Wyz * (Szz - Syy) - Wxy * Sxz - Wxz * Sxy;
+}
+
 // Balsara's (1995) factor f = |div v| / (|div v| + |curl v| + 1e-4 c/h)
 // (MODEL.md Sect. 4, Switch above), from div v [1/s], curl v [1/s], the
 // sound speed c [m/s] and h [m]; the 1e-4 c/h keeps it finite at rest.
@@ -227,56 +277,43 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
   const std::size_t n = p.size();
   s.av_switch.resize(n);
   const CubicSpline kernel(h);
-  const double h2 = h * h;
-  const auto& order = grid.order();
   const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
   const double* __restrict vx = p.vel[0].data();
   const double* __restrict vy = p.vel[1].data();
   const double* __restrict vz = p.vel[2].data();
   const double* __restrict vol = s.vol.data();
-#pragma omp parallel
-  {
-    CandidateBuffer cb;
-    NeighbourList nb;
-#pragma omp for schedule(dynamic, 16)
-    for (std::size_t c = 0; c < grid.cells(); ++c) {
-      cb.load(grid, c, reach, x, y, z);
-      nb.reserve(cb.size);
-      for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
-        const std::uint32_t a = order[k];
-        const double xa = x[a], ya = y[a], za = z[a], vxa = vx[a], vya = vy[a], vza = vz[a];
-        const std::size_t m = cb.select(a, xa, ya, za, h2, x, y, z, nb.index.data());
-        const std::int32_t* __restrict bidx = reinterpret_cast<const std::int32_t*>(nb.index.data());
-        double div = 0, curl_x = 0, curl_y = 0, curl_z = 0;
+  const auto gradient_pass = [&](std::uint32_t a, const std::int32_t* __restrict bidx, std::size_t m) {
+    const double xa = x[a], ya = y[a], za = z[a], vxa = vx[a], vya = vy[a], vza = vz[a];
+    double div = 0, curl_x = 0, curl_y = 0, curl_z = 0;
 #pragma omp simd simdlen(8) reduction(+ : div, curl_x, curl_y, curl_z)
-        for (std::size_t q = 0; q < m; ++q) {
-          const std::int32_t b = bidx[q];
-          const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
-          const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-          const double VF = vol[b] * kernel.gradient_factor_nonzero(std::sqrt(r2));
-          const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
-          div -= VF * (ux * dx + uy * dy + uz * dz);
-          curl_x += VF * (uy * dz - uz * dy);
-          curl_y += VF * (uz * dx - ux * dz);
-          curl_z += VF * (ux * dy - uy * dx);
-        }
-        s.av_switch[a] = balsara_factor(div, curl_x, curl_y, curl_z, s.bulk_speed[a], h);
-      }
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::int32_t b = bidx[q];
+      const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
+      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+      const double VF = vol[b] * kernel.gradient_factor_nonzero(std::sqrt(r2));
+      const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
+      div -= VF * (ux * dx + uy * dy + uz * dz);
+      curl_x += VF * (uy * dz - uz * dy);
+      curl_y += VF * (uz * dx - ux * dz);
+      curl_z += VF * (ux * dy - uy * dx);
     }
-  }
+    s.av_switch[a] = balsara_factor(div, curl_x, curl_y, curl_z, s.bulk_speed[a], h);
+  };
+  for_each_neighbourhood(p, grid, reach, h * h, gradient_pass);
 }
 
-template <class Law, bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity,
-          bool Switch = false>
-void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const Law& law, const SphParams& sp,
-                    StageScratch& s, Rates& out) {
+// The per-particle values of one evaluation, before its pair loop: sigma/rho^2
+// (paper Eq. 3, with S limited to the yield surface when the scheme asks for
+// it), V = m/rho, the sound speeds and the shear modulus of the law
+// (MODEL.md Sect. 2), and with ArtificialStress the tensile correction R.
+template <class Law, bool ArtificialStress>
+void stage_values(const Particles& p, const Law& law, const SphParams& sp, StageScratch& s) {
   const std::size_t n = p.size();
   for (auto& c : s.P) c.resize(n);
   if (ArtificialStress)
     for (auto& c : s.R) c.resize(n);
   s.vol.resize(n), s.bulk_speed.resize(n), s.shear_modulus.resize(n), s.long_speed.resize(n);
   s.stress_scale.resize(n);
-  out.resize(n, Xsph);
 
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
@@ -313,6 +350,15 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       s.R[YY][a] = R(1, 1), s.R[YZ][a] = R(1, 2), s.R[ZZ][a] = R(2, 2);
     }
   }
+}
+
+template <class Law, bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity,
+          bool Switch = false>
+void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const Law& law, const SphParams& sp,
+                    StageScratch& s, Rates& out) {
+  const std::size_t n = p.size();
+  stage_values<Law, ArtificialStress>(p, law, sp, s);
+  out.resize(n, Xsph);
 
   // The factors this evaluation applies: the previous evaluation's (lagged
   // switch), or the pass's on the current velocities.
@@ -328,132 +374,104 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   const CubicSpline kernel(sp.h);
   const double h = sp.h, h2 = h * h, eta2 = 0.01 * h2;
   const double inv_w_dx = ArtificialStress ? 1.0 / kernel.value(sp.dx) : 0.0;
-  const auto& order = grid.order();
   const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
   const auto &vx = p.vel[0], &vy = p.vel[1], &vz = p.vel[2];
-  std::size_t interactions = 0;
 
-#pragma omp parallel reduction(+ : interactions)
-  {
-    CandidateBuffer cb;
-    NeighbourList nb;
-#pragma omp for schedule(dynamic, 16)
-    for (std::size_t c = 0; c < grid.cells(); ++c) {
-      cb.load(grid, c, reach, x, y, z);
-      nb.reserve(cb.size);
-      for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
-        const std::uint32_t a = order[k];
-        const double xa = x[a], ya = y[a], za = z[a];
-        const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
-        // Pass 1: select the neighbours within the support, branch-free.
-        const std::size_t m = cb.select(a, xa, ya, za, h2, x, y, z, nb.index.data());
-        interactions += m;
-        // Pass 2: the physics, branch-free, in SIMD lanes; the neighbours'
-        // values are gathered straight from the particle arrays.
-        const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
-                     Pa5 = s.P[5][a];
-        double Ra[6] = {0, 0, 0, 0, 0, 0};
-        if (ArtificialStress)
-          for (int q = 0; q < 6; ++q) Ra[q] = s.R[q][a];
-        const double ca = s.bulk_speed[a];
-        const double swa = Switch ? s.av_switch[a] : 1.0;
-        const std::int32_t* __restrict bidx = reinterpret_cast<const std::int32_t*>(nb.index.data());
-        double G0 = 0, G1 = 0, G2 = 0, G3 = 0, G4 = 0, G5 = 0, G6 = 0, G7 = 0, G8 = 0;  // dv_i/dx_j
-        double ax = 0, ay = 0, az = 0, mu_max = 0, wx = 0, wy = 0, wz = 0;
-        double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;  // M_a (symmetric: xx xy xz yy yz zz)
-        double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
-        const double* __restrict vol = s.vol.data();
-        const double* __restrict mass = p.mass.data();
-        const double* __restrict rho = p.density.data();
-        const double* __restrict c_bulk = s.bulk_speed.data();
-        const double* __restrict P0 = s.P[0].data();
-        const double* __restrict P1 = s.P[1].data();
-        const double* __restrict P2 = s.P[2].data();
-        const double* __restrict P3 = s.P[3].data();
-        const double* __restrict P4 = s.P[4].data();
-        const double* __restrict P5 = s.P[5].data();
+  // The neighbours within the support are selected branch-free; then the
+  // physics, branch-free, in SIMD lanes, the neighbours' values gathered
+  // straight from the particle arrays.
+  const auto pair_loop = [&](std::uint32_t a, const std::int32_t* __restrict bidx, std::size_t m) {
+    const double xa = x[a], ya = y[a], za = z[a];
+    const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
+    const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
+                 Pa5 = s.P[5][a];
+    double Ra[6] = {0, 0, 0, 0, 0, 0};
+    if (ArtificialStress)
+      for (int q = 0; q < 6; ++q) Ra[q] = s.R[q][a];
+    const double ca = s.bulk_speed[a];
+    const double swa = Switch ? s.av_switch[a] : 1.0;
+    double G0 = 0, G1 = 0, G2 = 0, G3 = 0, G4 = 0, G5 = 0, G6 = 0, G7 = 0, G8 = 0;  // dv_i/dx_j
+    double ax = 0, ay = 0, az = 0, mu_max = 0, wx = 0, wy = 0, wz = 0;
+    double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;  // M_a (symmetric: xx xy xz yy yz zz)
+    double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
+    const double* __restrict vol = s.vol.data();
+    const double* __restrict mass = p.mass.data();
+    const double* __restrict rho = p.density.data();
+    const double* __restrict c_bulk = s.bulk_speed.data();
+    const double* __restrict P0 = s.P[0].data();
+    const double* __restrict P1 = s.P[1].data();
+    const double* __restrict P2 = s.P[2].data();
+    const double* __restrict P3 = s.P[3].data();
+    const double* __restrict P4 = s.P[4].data();
+    const double* __restrict P5 = s.P[5].data();
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
-                                div_mass) reduction(max : mu_max)
-        for (std::size_t q = 0; q < m; ++q) {
-          const std::int32_t b = bidx[q];
-          const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
-          // the same r^2 as the selection's
-          const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-          const double r = std::sqrt(r2);
-          const double F = kernel.gradient_factor_nonzero(r);
-          const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
-          const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
-          const double Vb = vol[b];
-          // (v_b - v_a) (x) grad W = -v_ab (x) grad W
-          G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
-          G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
-          G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
-          if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
-            const double VF = -Vb * F;
-            M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
-            M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
-          }
-          if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
-          double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
-          double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
-          if (ArtificialStress) {
-            const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
-            Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
-            Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
-            Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
-          }
-          if (Viscosity) {
-            // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
-            // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
-            const double vdotx = ux * dx + uy * dy + uz * dz;
-            const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
-            const double c_ab = 0.5 * (ca + c_bulk[b]);
-            const double rho_ab = 0.5 * (rho_a + rho[b]);
-            double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
-            if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
-            Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
-            mu_max = std::max(mu_max, -mu);
-          }
-          const double mb = mass[b];
-          ax += mb * (Txx * gx + Txy * gy + Txz * gz);
-          ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
-          az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
-          if (Xsph) {
-            const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
-            wx -= w * ux, wy -= w * uy, wz -= w * uz;
-          }
-        }
-        double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};
-        // The next evaluation's factor (lagged switch), from the raw gradient:
-        // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
-        if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
-        if (Correct) correct_gradient(M0, M1, M2, M3, M4, M5, G);
-        out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
-        if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,
-                  out.dpos[2][a] = vza + sp.xsph * wz;
-        out.drho[a] = MassContinuity ? div_mass : -rho_a * (G[0] + G[4] + G[8]);
-        // Strain rate D and rotation rate W (MODEL.md Sect. 3).
-        const double tr3 = (G[0] + G[4] + G[8]) / 3.0;
-        const double Dxx = G[0] - tr3, Dyy = G[4] - tr3, Dzz = G[8] - tr3;
-        const double Dxy = 0.5 * (G[1] + G[3]), Dxz = 0.5 * (G[2] + G[6]), Dyz = 0.5 * (G[5] + G[7]);
-        const double Wxy = 0.5 * (G[1] - G[3]), Wxz = 0.5 * (G[2] - G[6]), Wyz = 0.5 * (G[5] - G[7]);
-        const double fa = s.stress_scale[a];  // the S the rates see
-        const double Sxx = fa * p.stress[XX][a], Sxy = fa * p.stress[XY][a], Sxz = fa * p.stress[XZ][a];
-        const double Syy = fa * p.stress[YY][a], Syz = fa * p.stress[YZ][a], Szz = fa * p.stress[ZZ][a];
-        const double two_mu = 2.0 * s.shear_modulus[a];
-        // (W S - S W)_ij with W antisymmetric: W_yx = -W_xy etc.
-        out.dS[XX][a] = two_mu * Dxx + 2.0 * (Wxy * Sxy + Wxz * Sxz);
-        out.dS[YY][a] = two_mu * Dyy + 2.0 * (-Wxy * Sxy + Wyz * Syz);
-        out.dS[ZZ][a] = two_mu * Dzz + 2.0 * (-Wxz * Sxz - Wyz * Syz);
-        out.dS[XY][a] = two_mu * Dxy + Wxy * (Syy - Sxx) + Wxz * Syz + Wyz * Sxz;
-        out.dS[XZ][a] = two_mu * Dxz + Wxz * (Szz - Sxx) + Wxy * Syz - Wyz * Sxy;
-        out.dS[YZ][a] = two_mu * Dyz + Wyz * (Szz - Syy) - Wxy * Sxz - Wxz * Sxy;
-        // Signal speed for the Courant limit (Monaghan 1992 form).
-        out.signal[a] = s.long_speed[a] + (Viscosity ? 0.6 * (sp.alpha * ca + sp.beta * mu_max) : 0.0);
+                            div_mass) reduction(max : mu_max)
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::int32_t b = bidx[q];
+      const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
+      // the same r^2 as the selection's
+      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+      const double r = std::sqrt(r2);
+      const double F = kernel.gradient_factor_nonzero(r);
+      const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
+      const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
+      const double Vb = vol[b];
+      // (v_b - v_a) (x) grad W = -v_ab (x) grad W
+      G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
+      G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
+      G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
+      if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
+        const double VF = -Vb * F;
+        M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
+        M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
+      }
+      if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
+      double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
+      double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
+      if (ArtificialStress) {
+        const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
+        Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
+        Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
+        Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
+      }
+      if (Viscosity) {
+        // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
+        // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
+        const double vdotx = ux * dx + uy * dy + uz * dz;
+        const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
+        const double c_ab = 0.5 * (ca + c_bulk[b]);
+        const double rho_ab = 0.5 * (rho_a + rho[b]);
+        double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
+        if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
+        Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
+        mu_max = std::max(mu_max, -mu);
+      }
+      const double mb = mass[b];
+      ax += mb * (Txx * gx + Txy * gy + Txz * gz);
+      ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
+      az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
+      if (Xsph) {
+        const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
+        wx -= w * ux, wy -= w * uy, wz -= w * uz;
       }
     }
-  }
-  out.interactions = interactions;
+    double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};
+    // The next evaluation's factor (lagged switch), from the raw gradient:
+    // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
+    if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
+    if (Correct) correct_gradient(M0, M1, M2, M3, M4, M5, G);
+    out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
+    if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,
+              out.dpos[2][a] = vza + sp.xsph * wz;
+    out.drho[a] = MassContinuity ? div_mass : -rho_a * (G[0] + G[4] + G[8]);
+    double Sa[6], dSa[6];
+    for (int c = 0; c < 6; ++c) Sa[c] = p.stress[c][a];
+    jaumann_rate(G, 2.0 * s.shear_modulus[a], s.stress_scale[a], Sa, dSa);
+    for (int c = 0; c < 6; ++c) out.dS[c][a] = dSa[c];
+    // Signal speed for the Courant limit (Monaghan 1992 form).
+    out.signal[a] = s.long_speed[a] + (Viscosity ? 0.6 * (sp.alpha * ca + sp.beta * mu_max) : 0.0);
+  };
+  out.interactions = for_each_neighbourhood(p, grid, reach, h2, pair_loop);
 }
 
 }  // namespace dustsph
