@@ -447,8 +447,8 @@ def main():
         w("| %d | %s | **%s** | %s | %s |" % (num, claim, verdict(checks), det, pv))
     w("")
     n_yes = sum(verdict(c) == "yes" for _, _, c in ours)
-    w("In short: %d of the five findings are reproduced at this resolution (%s).\n" %
-      (n_yes, ", ".join("%d: %s" % (n, verdict(c)) for n, _, c in ours)))
+    w("In short: %d of the five findings %s reproduced at this resolution (%s).\n" %
+      (n_yes, "is" if n_yes == 1 else "are", ", ".join("%d: %s" % (n, verdict(c)) for n, _, c in ours)))
 
     # The figure notes, written by paper-figures.py beside the figures.
     notes = os.path.join(a.out, "figures.md")
