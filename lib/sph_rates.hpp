@@ -304,8 +304,9 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
 
 // The per-particle values of one evaluation, before its pair loop: sigma/rho^2
 // (paper Eq. 3, with S limited to the yield surface when the scheme asks for
-// it), V = m/rho, the sound speeds and the shear modulus of the law
-// (MODEL.md Sect. 2), and with ArtificialStress the tensile correction R.
+// it, MODEL.md Sect. 3), V = m/rho, the sound speeds and the shear modulus
+// of the law (MODEL.md Sects. 1-2), and with ArtificialStress the tensile
+// correction R (Gray et al. 2001).
 template <class Law, bool ArtificialStress>
 void stage_values(const Particles& p, const Law& law, const SphParams& sp, StageScratch& s) {
   const std::size_t n = p.size();
