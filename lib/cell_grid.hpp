@@ -6,6 +6,7 @@
 // one cell. Keys that wrap onto each other only add candidates that the
 // caller's distance test rejects.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <utility>
@@ -65,6 +66,53 @@ class CellGrid {
         }
         if (first >= 0) f(start_[first], start_[last + 1]);
       }
+  }
+  // What for_each_block_run keeps from one call to the next: for each column
+  // (dx, dy) of the block around the last cell, the range [lo, hi) of the
+  // cells it holds, as indices into the cells (one cursor per thread).
+  struct BlockCursor {
+    std::int64_t cell = -1;  // the cell the ranges are for; -1: none
+    std::vector<std::int64_t> lo, hi;
+  };
+  // The runs of for_each_neighbour_run (the same particles in the same
+  // order), for a caller that visits cells in ascending order. Within a
+  // column of the block the cells iz - reach .. iz + reach are consecutive in
+  // key order (z fastest), so each column is one range of cells; when cell c
+  // lies in the same (x, y) column as the cursor's cell, above it, each
+  // range moves up by comparisons of neighbouring keys, which are in cache,
+  // instead of a hash lookup a column. Where the z range wraps (negative
+  // coordinates) the block is found as for_each_neighbour_run finds it.
+  template <class F>
+  void for_each_block_run(std::size_t c, int reach, BlockCursor& cur, F&& f) const {
+    const std::uint64_t k = cell_key_[c];
+    const std::int64_t ix = std::int64_t(k >> 42) & kMask, iy = std::int64_t(k >> 21) & kMask, iz = std::int64_t(k) & kMask;
+    if (iz < reach || iz > kMask - reach) {
+      cur.cell = -1;
+      for_each_neighbour_run(c, reach, f);
+      return;
+    }
+    const std::size_t columns = std::size_t(2 * reach + 1) * std::size_t(2 * reach + 1);
+    const bool advance = cur.cell >= 0 && std::int64_t(c) > cur.cell && cur.lo.size() == columns &&
+                         (cell_key_[std::size_t(cur.cell)] >> 21) == (k >> 21);
+    cur.lo.resize(columns), cur.hi.resize(columns);
+    const std::int64_t ncell = std::int64_t(cell_key_.size());
+    std::size_t j = 0;
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy, ++j) {
+        const std::uint64_t kmin = pack(ix + dx, iy + dy, iz - reach), kmax = kmin + std::uint64_t(2 * reach);
+        std::int64_t lo, hi;
+        if (advance) {
+          lo = cur.lo[j], hi = cur.hi[j];
+          while (lo < ncell && cell_key_[std::size_t(lo)] < kmin) ++lo;
+          hi = std::max(hi, lo);
+        } else {
+          lo = hi = std::lower_bound(cell_key_.begin(), cell_key_.end(), kmin) - cell_key_.begin();
+        }
+        while (hi < ncell && cell_key_[std::size_t(hi)] <= kmax) ++hi;
+        cur.lo[j] = lo, cur.hi[j] = hi;
+        if (lo < hi) f(start_[std::size_t(lo)], start_[std::size_t(hi)]);
+      }
+    cur.cell = std::int64_t(c);
   }
   // True when the particle arrays are in cell order (order() is identity).
   bool sorted() const { return sorted_; }

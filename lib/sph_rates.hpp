@@ -113,6 +113,7 @@ struct CandidateBuffer {
   std::vector<double> x, y, z;
   std::size_t size = 0;  // number of candidates
   bool in_place = false;
+  CellGrid::BlockCursor cursor;  // the block of the previous cell
 
   void load(const CellGrid& grid, std::size_t c, int reach, const std::vector<double>& px,
             const std::vector<double>& py, const std::vector<double>& pz) {
@@ -120,7 +121,7 @@ struct CandidateBuffer {
     size = 0;
     run_begin.clear(), run_end.clear();
     const auto& order = grid.order();
-    grid.for_each_neighbour_run(c, reach, [&](std::uint32_t b0, std::uint32_t b1) {
+    grid.for_each_block_run(c, reach, cursor, [&](std::uint32_t b0, std::uint32_t b1) {
       size += b1 - b0;
       if (in_place) {
         run_begin.push_back(b0), run_end.push_back(b1);
@@ -200,7 +201,9 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
   {
     CandidateBuffer cb;
     NeighbourList nb;
-#pragma omp for schedule(dynamic, 16)
+    // Chunks of consecutive cells, so that most cells follow the previous
+    // one in their column and the cursor spares the block's lookups.
+#pragma omp for schedule(dynamic, 64)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
       cb.load(grid, c, reach, x, y, z);
       nb.reserve(cb.size);
