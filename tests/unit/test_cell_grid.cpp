@@ -123,34 +123,13 @@ TEST(CellGrid, OrderIsAPermutationAndCellsAreCompact) {
 }
 
 TEST(CellGrid, RunsCoverTheBlockInTheSameOrder) {
-  // for_each_neighbour_run merges cells adjacent along z; it must yield the
-  // particles of for_each_neighbour_cell, in the same order, also across the
-  // wrap of the keys at negative coordinates and with holes in the block.
+  // for_each_neighbour_run merges cells adjacent along z, and
+  // for_each_block_run follows a cursor through cells seen in ascending order
+  // in chunks (as the threads of the force loop see them); both must yield
+  // the particles of for_each_neighbour_cell, in the same order, also across
+  // the wrap of the keys at negative coordinates, with holes in the block,
+  // and for more than one reach.
   Rng rng(5, 2);
-  Points x;
-  cloud(x, rng, 3000, {0.0, 0.0, 0.0}, 0.12);  // straddles cell index 0
-  cloud(x, rng, 40, {0.3, 0.3, 0.3}, 0.05);   // sparse: many empty cells
-  CellGrid grid;
-  grid.build(x, 0.01);
-  for (std::size_t c = 0; c < grid.cells(); ++c) {
-    std::vector<std::uint32_t> by_cell, by_run;
-    grid.for_each_neighbour_cell(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
-      for (std::uint32_t t = b0; t < b1; ++t) by_cell.push_back(t);
-    });
-    grid.for_each_neighbour_run(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
-      for (std::uint32_t t = b0; t < b1; ++t) by_run.push_back(t);
-    });
-    ASSERT_EQ(by_run, by_cell) << "cell " << c;
-  }
-}
-
-TEST(CellGrid, BlockCursorGivesTheRunsParticles) {
-  // for_each_block_run, with cursors that see the cells in ascending order
-  // in chunks (as the threads of the force loop do), must yield the
-  // particles of for_each_neighbour_cell in the same order: across the wrap
-  // of the keys at negative coordinates, with holes in the block, and for
-  // more than one reach.
-  Rng rng(5, 3);
   Points x;
   cloud(x, rng, 3000, {0.0, 0.0, 0.0}, 0.12);  // straddles cell index 0
   cloud(x, rng, 40, {0.3, 0.3, 0.3}, 0.05);   // sparse: many empty cells
@@ -158,19 +137,22 @@ TEST(CellGrid, BlockCursorGivesTheRunsParticles) {
   grid.build(x, 0.01);
   for (int reach : {1, 2, 3}) {
     CellGrid::BlockCursor cursor[2];
-    std::size_t checked = 0;
+    std::size_t listed = 0;
     for (std::size_t c = 0; c < grid.cells(); ++c) {
-      std::vector<std::uint32_t> by_cell, by_cursor;
-      grid.for_each_neighbour_cell(c, reach, [&](std::uint32_t b0, std::uint32_t b1) {
-        for (std::uint32_t t = b0; t < b1; ++t) by_cell.push_back(t);
-      });
-      grid.for_each_block_run(c, reach, cursor[(c / 7) % 2], [&](std::uint32_t b0, std::uint32_t b1) {
-        for (std::uint32_t t = b0; t < b1; ++t) by_cursor.push_back(t);
-      });
+      std::vector<std::uint32_t> by_cell, by_run, by_cursor;
+      const auto append = [](std::vector<std::uint32_t>& v) {
+        return [&v](std::uint32_t b0, std::uint32_t b1) {
+          for (std::uint32_t t = b0; t < b1; ++t) v.push_back(t);
+        };
+      };
+      grid.for_each_neighbour_cell(c, reach, append(by_cell));
+      grid.for_each_neighbour_run(c, reach, append(by_run));
+      grid.for_each_block_run(c, reach, cursor[(c / 7) % 2], append(by_cursor));
+      ASSERT_EQ(by_run, by_cell) << "cell " << c << ", reach " << reach;
       ASSERT_EQ(by_cursor, by_cell) << "cell " << c << ", reach " << reach;
-      checked += by_cell.size();
+      listed += by_cell.size();
     }
-    EXPECT_GT(checked, 3040u);  // more than the cells' own particles
+    EXPECT_GT(listed, 3040u);  // more than the cells' own particles
   }
 }
 
