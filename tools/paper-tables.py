@@ -70,6 +70,8 @@ def read_run(path):
         r["steps"] = int(run.attrs["step"])
         r["settled_since"] = float(run.attrs.get("settled_since", -1))
         r["n_census"] = len(f["census/time"]) if "time" in f["census"] else 0
+        if "energy" in f:  # digests since format_version 2
+            r["energy"] = (f["energy/time"][()], f["energy/kinetic_com"][()])
     m = re.search(r"_seed(\d+)$", r["name"])
     r["seed"] = int(m.group(1)) if m else int(re.search(r"^seed\s*=\s*(\d+)", toml, re.M).group(1))
     for key, name in (("spacing", "dx"), ("smoothing_length", "h"), ("t_end", "t_end")):
@@ -256,6 +258,31 @@ def verdict(checks):
     return "yes" if all(vs) else ("partly" if any(vs) else "no")
 
 
+ENERGY_TIMES = (0.02, 0.05, 0.1, 0.2, 0.3)  # s
+
+
+def energy_table(w, runs):
+    """The kinetic energy left in the centre-of-mass frame at a few times
+    (the digests' /energy), for the runs whose digest has it."""
+    rs = [r for r in runs if "energy" in r]
+    if not rs:
+        return
+    w("The motion left: the kinetic energy in the centre-of-mass frame, E_kin - |P|^2 / (2 M) in J (collide's "
+      "step log, the digest's /energy). At t = 0 it is the approach of the bodies, m_t m_p v0^2 / (2 (m_t + m_p)); "
+      "once they have merged it is the motion inside the merged body and of the fragments against each other, "
+      "which can still compact, heat or break them. Fraction: of its value at t = 0.\n")
+    w("| phi_sigma | v0 (m/s) | seed | t = 0 | %s | fraction at %g s |" %
+      (" | ".join("%g s" % t for t in ENERGY_TIMES), ENERGY_TIMES[2]))
+    w("|---|---|---|---|%s---|" % ("---|" * len(ENERGY_TIMES)))
+    for r in rs:
+        t, e = r["energy"]
+        at = [float(np.interp(x, t, e)) if x <= t[-1] else math.nan for x in ENERGY_TIMES]
+        w("| %g | %g | %d | %.4g | %s | %.2g |" % (
+            r["phi_sigma"], r["v0"], r["seed"], e[0], " | ".join("–" if math.isnan(x) else "%.3g" % x for x in at),
+            at[2] / e[0]))
+    w("")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="*", default=[], help="run digests (tools/run-digest.py)")
@@ -359,6 +386,7 @@ def main():
             r["phi_sigma"], r["v0"], r["seed"], r["t_final"], since, r["steps"], r["stop_reason"], r["wall"],
             r["n_fragments"], r["outcome"]))
     w("")
+    energy_table(w, runs)
     if a.res != "full":
         w("**What the resolution means.** These runs are not at the paper's resolution. "
           "With h = 3.75 dx kept, the smoothing length grows with dx, and so does the "

@@ -15,6 +15,11 @@ The digest is the run's fourpop.h5 (its attributes, /populations,
   /run         collide's /run attributes, the final time and step
   /census      collide's fragment census against time (empty if the run
                took none)
+  /energy      from collide's step log: time and the kinetic energy in the
+               centre-of-mass frame, E_kin - |P|^2 / (2 M) (J): the
+               approach of the bodies, then the motion inside the merged
+               body and of the fragments against each other (since
+               format_version 2)
   /initial     the collide input: phi histogram (counts on phi_edges), and
                the central lattice plane of the target (the paper's Fig. 2):
                along (impact axis), across, phi per particle, dx
@@ -34,7 +39,7 @@ import sys
 import h5py
 import numpy as np
 
-FORMAT, FORMAT_VERSION = "dustsph-run-digest", 1
+FORMAT, FORMAT_VERSION = "dustsph-run-digest", 2
 PHI_EDGES = np.linspace(0.0, 1.0, 2001)  # bins of 5e-4
 VIEW_PIXELS = 320
 
@@ -157,6 +162,20 @@ def run_group(out, collide):
             out.copy(f["census"], "census")
         else:
             out.create_group("census")
+        energy_group(out, f)
+
+
+def energy_group(out, f):
+    """Kinetic energy in the centre-of-mass frame against time, from the step
+    log of collide's output f: E_kin - |P|^2 / (2 M), the bulk motion taken
+    out (it is conserved), so what is left is the motion that can still
+    compact, heat or break the bodies."""
+    g = out.create_group("energy")
+    log = f["log"]
+    total_mass = float(f["particles/mass"][()].sum())
+    momentum = log["momentum"][()]
+    write(g, "time", log["time"][()], "s")
+    write(g, "kinetic_com", log["kinetic_energy"][()] - (momentum**2).sum(axis=1) / (2 * total_mass), "J")
 
 
 def main():

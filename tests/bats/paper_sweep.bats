@@ -77,6 +77,10 @@ PY
   assert_equal "${#lines[@]}" 5
   run grep -F 'collide wall time per run' "$D/README.md"
   assert_success
+  # the kinetic energy left: a row per run (4 runs) with its value at t = 0
+  # (the later times lie past this sweep's t_end of 4 ms: –)
+  run grep -cE '^\| [0-9.]+ \| [0-9.]+ \| 1 \| [0-9.e+]+ \| – \|' <(grep -A7 -F 'The motion left' "$D/README.md")
+  assert_output 4
 }
 
 @test "paper sweep: a digest per run, small, with the results, the census, the filling factors and the view" {
@@ -99,6 +103,12 @@ assert abs(f["fragments/mass"][:].sum() - f["final/phi_mass"][:].sum()) < 1e-9
 img = f["final/view/fragment"][:]
 assert img.max() < len(f["final/view/fragment_n_particles"]) and (img >= 0).any()
 assert f["run"].attrs["time"] > 0 and "provenance" in f and "power_law" in f
+# the kinetic energy in the centre-of-mass frame starts as the approach of the bodies
+t, e = f["energy/time"][:], f["energy/kinetic_com"][:]
+mt, mp, v0 = f.attrs["m_target"], f.attrs["m_projectile"], f.attrs["v0"]
+assert len(t) == len(e) > 2 and t[0] == 0 and (np.diff(t) > 0).all()
+assert abs(e[0] / (mt * mp * v0**2 / (2 * (mt + mp))) - 1) < 1e-9, e[0]
+assert 0 <= e[-1] < e[0]
 assert os.path.getsize(os.path.join(d, "sigma0.05_v12.5_seed1.h5")) < 400e3
 print("ok")
 PY
