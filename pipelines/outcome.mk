@@ -7,7 +7,7 @@
 # The committed report: quarter to 0.3 s, half to 0.14 s, plus
 #   OUT_RES=half OUT_V=12.5 OUT_VARIANTS=avclassical OUT_T_END=0.14
 # Variants of MODEL.md's choices run with, e.g.,
-#   OUT_VARIANTS="default avclassical sqrtlimiter stageplastic support2h"
+#   OUT_VARIANTS="default avclassical sqrtlimiter stageplastic support2h lagged"
 # ==============================================================================
 
 OUT_DIR      := $(RUNS)/outcome
@@ -35,6 +35,7 @@ res_set_quarter := --set lattice.spacing=$(res_dx_quarter) --set sph.smoothing_l
 # Variants of the choices of MODEL.md (Sects. 3-4), measured in docs/outcome.md.
 var_set_default      :=
 var_set_noswitch     := --set sph.av_switch=none
+var_set_lagged       := --set sph.av_switch=balsara_lagged
 var_set_avclassical := --set sph.alpha=0.5 --set sph.beta=0.5
 var_set_avweak      := --set sph.alpha=0.25 --set sph.beta=0.25
 var_set_sqrtlimiter := --set material.yield_limiter=sqrt
