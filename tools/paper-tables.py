@@ -259,6 +259,7 @@ def verdict(checks):
 
 
 ENERGY_TIMES = (0.02, 0.05, 0.1, 0.2, 0.3)  # s
+ENERGY_FRACTION_TIME = 0.1  # s, one of ENERGY_TIMES
 
 
 def energy_table(w, runs):
@@ -272,14 +273,14 @@ def energy_table(w, runs):
       "once they have merged it is the motion inside the merged body and of the fragments against each other, "
       "which can still compact, heat or break them. Fraction: of its value at t = 0.\n")
     w("| phi_sigma | v0 (m/s) | seed | t = 0 | %s | fraction at %g s |" %
-      (" | ".join("%g s" % t for t in ENERGY_TIMES), ENERGY_TIMES[2]))
+      (" | ".join("%g s" % t for t in ENERGY_TIMES), ENERGY_FRACTION_TIME))
     w("|---|---|---|---|%s---|" % ("---|" * len(ENERGY_TIMES)))
     for r in rs:
         t, e = r["energy"]
         at = [float(np.interp(x, t, e)) if x <= t[-1] else math.nan for x in ENERGY_TIMES]
         w("| %g | %g | %d | %.4g | %s | %.2g |" % (
             r["phi_sigma"], r["v0"], r["seed"], e[0], " | ".join("–" if math.isnan(x) else "%.3g" % x for x in at),
-            at[2] / e[0]))
+            at[ENERGY_TIMES.index(ENERGY_FRACTION_TIME)] / e[0]))
     w("")
 
 

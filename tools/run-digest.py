@@ -168,8 +168,9 @@ def run_group(out, collide):
 def energy_group(out, f):
     """Kinetic energy in the centre-of-mass frame against time, from the step
     log of collide's output f: E_kin - |P|^2 / (2 M), the bulk motion taken
-    out (it is conserved), so what is left is the motion that can still
-    compact, heat or break the bodies."""
+    out (it is conserved; Koenig's theorem splits E_kin into the two), so
+    what is left is the motion that can still compact, heat or break the
+    bodies. tools/dissipation.py takes the same difference for its E_int."""
     g = out.create_group("energy")
     log = f["log"]
     total_mass = float(f["particles/mass"][()].sum())
