@@ -83,10 +83,11 @@ const std::vector<KeySpec>& Scene::keys() {
        "smoothing length h = kernel support radius (MODEL.md Sect. 4)"},
       {"sph.alpha", KeyType::Real, "1.0", "", 0, inf, false, true, "", "1", "artificial viscosity alpha (0: off)"},
       {"sph.beta", KeyType::Real, "2.0", "", 0, inf, false, true, "", "1", "artificial viscosity beta"},
-      {"sph.av_switch", KeyType::String, "\"balsara\"", "", 0, 0, false, false, "none|balsara|balsara_lagged", "",
-       "artificial viscosity scaled by Balsara's switch |div v|/(|div v| + |curl v|) (default, docs/outcome.md), "
-       "the same switch from the previous step's velocity gradient (balsara_lagged: no pass of its own; "
-       "leapfrog only; docs/performance.md), or everywhere (none)"},
+      {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged", "",
+       "artificial viscosity scaled by Balsara's switch |div v|/(|div v| + |curl v|) (docs/outcome.md), from the "
+       "previous step's velocity gradient (balsara_lagged, the default: no pass of its own; leapfrog only; "
+       "docs/collide.md), from a pass of its own on the current velocities (balsara: also with Heun's scheme), "
+       "or everywhere (none)"},
       {"sph.av_sound_speed", KeyType::String, "\"bulk\"", "", 0, 0, false, false, "bulk|tangent", "",
        "sound speed of the artificial viscosity: bulk sqrt(K/rho), or on a plastic path of Eq. 9 its own "
        "sqrt(|dSigma/dphi|/rho_s) (or dT/dphi); porous model only"},

@@ -90,7 +90,10 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   // Without viscosity there is no switch, and no factor to carry.
   sp.lagged_switch = scene.string("sph.av_switch") == "balsara_lagged" && (sp.alpha > 0 || sp.beta > 0);
   if (sp.lagged_switch && scene.string("integrator.scheme") != "leapfrog")
-    throw Error("sph.av_switch = \"balsara_lagged\" needs integrator.scheme = \"leapfrog\"", scene.origin("sph.av_switch"));
+    throw Error("sph.av_switch = \"balsara_lagged\" (the default) needs integrator.scheme = \"leapfrog\"; with "
+                "integrator.scheme = \"" + scene.string("integrator.scheme") +
+                    "\" set sph.av_switch = \"balsara\" (the switch's own pass) or \"none\"",
+                scene.origin("sph.av_switch"));
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.origin("sph.artificial_stress"));
   const std::string model = scene.string("material.model");

@@ -56,15 +56,16 @@ ACC_COLL_DX  := 15.6e-3 13e-3 10.4e-3 7.8e-3
 ACC_COLL_TDX := 15.6e-3
 ACC_COLL_T   := 0.04
 
-# the same collision with Heun's scheme, the former default, and with the
-# square-root limiter (a radial return onto the yield surface), and with
-# Balsara's switch lagged by one step (sph.av_switch = balsara_lagged, the
-# switch without a pass of its own): their time-step ladders only, against
-# the leapfrog's
-ACC_COLL_VARIANTS := collisionheun collisionsqrt collisionlagged
-acc_opt_collisionheun   := --set integrator.scheme=heun
-acc_opt_collisionsqrt   := --set material.yield_limiter=sqrt
-acc_opt_collisionlagged := --set sph.av_switch=balsara_lagged
+# the same collision with Heun's scheme, the former default (with the
+# switch's own pass, which Heun needs), with the square-root limiter (a
+# radial return onto the yield surface), and with Balsara's switch from a
+# pass of its own on the current velocities (sph.av_switch = balsara, the
+# default until the sweep of docs/paper/ was complete) instead of lagged by
+# one step: their time-step ladders only, against the default's
+ACC_COLL_VARIANTS := collisionheun collisionsqrt collisionbalsara
+acc_opt_collisionheun    := --set integrator.scheme=heun --set sph.av_switch=balsara
+acc_opt_collisionsqrt    := --set material.yield_limiter=sqrt
+acc_opt_collisionbalsara := --set sph.av_switch=balsara
 ACC_SCENES := wave compaction rings spin spin0 collision $(ACC_COLL_VARIANTS)
 ACC_PAIRS_wave       := $(call acc_pairs2,$(ACC_WAVE_DX),$(ACC_WAVE_TDX),$(ACC_WAVE_FS2))
 ACC_PAIRS_compaction := $(call acc_pairs,$(ACC_COMP_DX),$(ACC_COMP_TDX))

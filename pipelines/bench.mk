@@ -8,10 +8,12 @@
 # step of the baseline collide (BENCH_BASELINE: Heun's two force evaluations
 # and the pair loop before the leapfrog; built from that commit into
 # build/baseline/ and run on that commit's own paper scene, which has no
-# Balsara switch) beside today's: Heun, the leapfrog without the switch, and
-# the default (the leapfrog with Balsara's switch), the switch lagged by one
-# step (sph.av_switch = balsara_lagged: no pass of its own), and the plain gather
-# micro-kernel of the same pair physics (bench/pairkernel.cpp).
+# Balsara switch) beside today's: Heun (with the switch's own pass), the
+# leapfrog without the switch, the default (the leapfrog with Balsara's switch
+# lagged by one step: no pass of its own), the switch with its own pass
+# (sph.av_switch = balsara, the default until the sweep of docs/paper/ was
+# complete), and the plain gather micro-kernel of the same pair physics
+# (bench/pairkernel.cpp).
 # ==============================================================================
 
 BENCH_DIR      := $(DOCS)/bench
@@ -49,16 +51,17 @@ $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 	$(CXX) -O3 -march=native -fopenmp -std=c++17 $< -o $@
 
 # One run, back to back on the same machine: baseline, Heun, the
-# leapfrog without and with the switch, the lagged switch, kernel.
+# leapfrog without the switch, the default (lagged switch), the switch's own
+# pass, kernel.
 $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
                            $(ROOT)/build/bench/pairkernel scenes/paper.toml
 	@mkdir -p $(@D)
 	{ $(call bench_head,make bench (baseline $(BENCH_BASELINE), 2 threads)); \
 	  echo "== baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --config $(BENCH_BASE_DIR)/pipelines/scenes/paper.toml --steps $(BENCH_STEPS); \
-	  echo "== heun"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set integrator.scheme=heun; \
+	  echo "== heun"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set integrator.scheme=heun --set sph.av_switch=balsara; \
 	  echo "== noswitch"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=none; \
 	  echo "== default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
-	  echo "== lagged"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=balsara_lagged; \
+	  echo "== balsara"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=balsara; \
 	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; } > $@.part
 	mv $@.part $@
 

@@ -192,8 +192,9 @@ PY
 
 @test "the leapfrog (default) and Heun's scheme: one and two force evaluations a step, the same trajectory to the time error" {
   make_input
-  collide in.h5 -o leap.h5 --quiet
-  collide in.h5 -o heun.h5 --quiet --set integrator.scheme=heun
+  # Heun needs the switch's own pass (the default's lag is the leapfrog's)
+  collide in.h5 -o leap.h5 --quiet --set sph.av_switch=balsara
+  collide in.h5 -o heun.h5 --quiet --set sph.av_switch=balsara --set integrator.scheme=heun
   run $PY - <<'PY'
 import h5py, numpy as np
 a, b, g = h5py.File("leap.h5"), h5py.File("heun.h5"), h5py.File("in.h5")
@@ -271,14 +272,20 @@ PY
   assert_success
 }
 
-@test "the lagged switch: says so, same bits on 1 and 2 threads, resumes bit for bit, differs from the pass by a first-order time error, leapfrog only" {
+@test "the lagged switch (default): says so, same bits on 1 and 2 threads, resumes bit for bit, differs from the pass by a first-order time error, leapfrog only" {
   make_input
   LAG=(--set sph.av_switch=balsara_lagged)
+  PASS=(--set sph.av_switch=balsara)
+  run env OMP_NUM_THREADS=1 collide in.h5 -o default.h5
+  assert_success
+  assert_output --partial "Balsara switch (lagged by one step)"
   run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${LAG[@]}"
   assert_success
   assert_output --partial "Balsara switch (lagged by one step)"
   OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${LAG[@]}"
   run h5diff one.h5 two.h5 /particles
+  assert_success
+  run h5diff one.h5 default.h5 /particles
   assert_success
   run --separate-stderr collide in.h5 -o part.h5 --quiet "${LAG[@]}" --set run.max_steps=7
   assert_failure 1
@@ -289,8 +296,8 @@ PY
   run h5diff one.h5 part.h5 /particles
   assert_success
   HALF=(--set integrator.courant=0.15 --set integrator.force_factor=0.15)
-  collide in.h5 -o exact.h5 --quiet
-  collide in.h5 -o exact_half.h5 --quiet "${HALF[@]}"
+  collide in.h5 -o exact.h5 --quiet "${PASS[@]}"
+  collide in.h5 -o exact_half.h5 --quiet "${PASS[@]}" "${HALF[@]}"
   collide in.h5 -o lag_half.h5 --quiet "${LAG[@]}" "${HALF[@]}"
   run $PY - <<'PY'
 import h5py, numpy as np
@@ -311,5 +318,10 @@ PY
   run collide in.h5 -o heun.h5 --quiet "${LAG[@]}" --set integrator.scheme=heun
   assert_failure 1
   assert_output --partial "needs integrator.scheme"
+  assert_file_not_exists heun.h5
+  # the default with Heun's scheme: the same stop, and the message names the fix
+  run collide in.h5 -o heun.h5 --quiet --set integrator.scheme=heun
+  assert_failure 1
+  assert_output --partial 'set sph.av_switch = "balsara"'
   assert_file_not_exists heun.h5
 }
