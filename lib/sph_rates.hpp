@@ -94,9 +94,13 @@ struct StageScratch {
 };
 
 // The neighbours of one particle: their indices, in candidate order (one
-// buffer per thread), with room for the vector selection's overhang.
+// buffer per thread), with room for the vector selection's overhang. The
+// indices are 64-bit, as wide as the doubles they fetch: the pair loop's
+// eight lanes then take one 512-bit register a value (with 32-bit indices
+// GCC splits each value over two 256-bit registers and spills its sums;
+// docs/performance.md).
 struct NeighbourList {
-  std::vector<std::uint32_t> index;
+  std::vector<std::int64_t> index;
   void reserve(std::size_t n) {
     if (index.size() < n + 8) index.resize(n + 8);
   }
@@ -139,7 +143,7 @@ struct CandidateBuffer {
   // `out`, in candidate order; returns their number. `out` has room for
   // size + 8 entries (the vector selection's overhang).
   std::size_t select(std::uint32_t a, double xa, double ya, double za, double h2, const std::vector<double>& px,
-                     const std::vector<double>& py, const std::vector<double>& pz, std::uint32_t* out) const {
+                     const std::vector<double>& py, const std::vector<double>& pz, std::int64_t* out) const {
     std::size_t m = 0;
     if (in_place) {
       for (std::size_t r = 0; r < run_begin.size(); ++r)
@@ -155,24 +159,26 @@ struct CandidateBuffer {
   // index idx[k] (or k itself when idx is null), appended to out[m...].
   static std::size_t select_run(std::uint32_t a, double xa, double ya, double za, double h2, const double* cx,
                                 const double* cy, const double* cz, const std::uint32_t* idx, std::uint32_t k0,
-                                std::uint32_t k1, std::uint32_t* out, std::size_t m) {
+                                std::uint32_t k1, std::int64_t* out, std::size_t m) {
     std::uint32_t k = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     // Eight candidates a lane-set (the last one masked): the distance test as
-    // a mask, the selected indices compressed in a register (a compress
-    // straight to memory is slow on some processors) and stored unmasked.
+    // a mask, the selected (64-bit) indices compressed in a register (a
+    // compress straight to memory is slow on some processors) and stored
+    // unmasked.
     const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
     const __m512d vh2 = _mm512_set1_pd(h2);
-    const __m256i va = _mm256_set1_epi32(int(a)), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m512i va = _mm512_set1_epi64(std::int64_t(a)), lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
     for (; k < k1; k += 8) {
       const __mmask8 live = k1 - k >= 8 ? __mmask8(0xff) : __mmask8((1u << (k1 - k)) - 1);
       const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(live, cx + k));
       const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(live, cy + k));
       const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(live, cz + k));
       const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-      const __m256i id = idx ? _mm256_maskz_loadu_epi32(live, idx + k) : _mm256_add_epi32(_mm256_set1_epi32(int(k)), lane);
-      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(id, va);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + m), _mm256_maskz_compress_epi32(keep, id));
+      const __m512i id = idx ? _mm512_maskz_cvtepu32_epi64(live, _mm256_maskz_loadu_epi32(live, idx + k))
+                             : _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(k)), lane);
+      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ) & _mm512_cmpneq_epi64_mask(id, va);
+      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, id));
       m += std::size_t(__builtin_popcount(keep));
     }
 #else
@@ -180,7 +186,7 @@ struct CandidateBuffer {
       const double dx = xa - cx[k], dy = ya - cy[k], dz = za - cz[k];
       const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
       const std::uint32_t b = idx ? idx[k] : k;
-      out[m] = b;
+      out[m] = std::int64_t(b);
       m += (r2 < h2) & (b != a);
     }
 #endif
@@ -211,7 +217,7 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
         const std::uint32_t a = order[k];
         const std::size_t m = cb.select(a, x[a], y[a], z[a], h2, x, y, z, nb.index.data());
         pairs += m;
-        f(a, reinterpret_cast<const std::int32_t*>(nb.index.data()), m);
+        f(a, nb.index.data(), m);
       }
     }
   }
@@ -285,12 +291,12 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
   const double* __restrict vy = p.vel[1].data();
   const double* __restrict vz = p.vel[2].data();
   const double* __restrict vol = s.vol.data();
-  const auto gradient_pass = [&](std::uint32_t a, const std::int32_t* __restrict bidx, std::size_t m) {
+  const auto gradient_pass = [&](std::uint32_t a, const std::int64_t* __restrict bidx, std::size_t m) {
     const double xa = x[a], ya = y[a], za = z[a], vxa = vx[a], vya = vy[a], vza = vz[a];
     double div = 0, curl_x = 0, curl_y = 0, curl_z = 0;
 #pragma omp simd simdlen(8) reduction(+ : div, curl_x, curl_y, curl_z)
     for (std::size_t q = 0; q < m; ++q) {
-      const std::int32_t b = bidx[q];
+      const std::int64_t b = bidx[q];
       const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
       const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
       const double VF = vol[b] * kernel.gradient_factor_nonzero(std::sqrt(r2));
@@ -384,7 +390,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   // The neighbours within the support are selected branch-free; then the
   // physics, branch-free, in SIMD lanes, the neighbours' values gathered
   // straight from the particle arrays.
-  const auto pair_loop = [&](std::uint32_t a, const std::int32_t* __restrict bidx, std::size_t m) {
+  const auto pair_loop = [&](std::uint32_t a, const std::int64_t* __restrict bidx, std::size_t m) {
     const double xa = x[a], ya = y[a], za = z[a];
     const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
     const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
@@ -411,7 +417,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
                             div_mass) reduction(max : mu_max)
     for (std::size_t q = 0; q < m; ++q) {
-      const std::int32_t b = bidx[q];
+      const std::int64_t b = bidx[q];
       const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
       // the same r^2 as the selection's
       const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
