@@ -102,13 +102,18 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                    c0.15 c0.45 heunc0.15 heunc0.45 lfavclassical lfav0.25 lfbalsara lfsqrtlimiter lfmasscont,quarter_s0_$(v)) \
                  quarter_s0_noise quarter_s0_b5mm half_s0_noise quarter_s0_avcl quarter_s0_phi0.30 quarter_s0_phi0.40 quarter_s0_phi0.45 half_s0_avcl \
                  half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heun half_s0_av0.1 half_s0_lfbalsara half_s0_lfavclassical \
-                 quarter_s0_lagged half_s0_lagged
+                 quarter_s0_lagged half_s0_lagged full_s0_lagged
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
+# The full-resolution rows' variants are outcome.mk's: default (collide's
+# default; the committed rows ran the switch's own pass, the default then:
+# their collide_version in threshold_runs.csv) and lagged (the switch lagged
+# by one step).
+TH_FULL_VARIANTS := default lagged
 threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.csv $(DOCS)/outcome/threshold_runs.csv \
-           $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(DOCS)/outcome/full_v$(v)_default_census.csv \
-           $(DOCS)/outcome/full_v$(v)_default_fragments.csv)
+           $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(foreach s,$(TH_FULL_VARIANTS),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
+           $(DOCS)/outcome/full_v$(v)_$(s)_fragments.csv))
 
 $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/tools/threshold.py
 	$(eval parts := $(subst _, ,$*))
@@ -122,9 +127,12 @@ $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 # at the paper's two speeds (outcome.mk, snapshots every 0.05 s to 0.3 s)
 # instead of bisected.
 TH_FULL_OUT = $(foreach v,$(TH_FULL_V),$(OUT_DIR)/full_v$(v)_$(1)/outcome.csv)
-$(TH_DIR)/full_s0_default/threshold.csv: $(ROOT)/tools/threshold-row.py $(ROOT)/tools/threshold.py $(call TH_FULL_OUT,default)
-	$(PY) $(ROOT)/tools/threshold-row.py --res full --sigma 0 --label default --work $(@D) \
-	  $(foreach v,$(TH_FULL_V),$(v)=$(OUT_DIR)/full_v$(v)_default)
+define TH_FULL_ROW
+$(TH_DIR)/full_s0_$(1)/threshold.csv: $(ROOT)/tools/threshold-row.py $(ROOT)/tools/threshold.py $(call TH_FULL_OUT,$(1))
+	$(PY) $(ROOT)/tools/threshold-row.py --res full --sigma 0 --label $(1) --work $$(@D) \
+	  $(foreach v,$(TH_FULL_V),$(v)=$(OUT_DIR)/full_v$(v)_$(1))
+endef
+$(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_FULL_ROW,$(s))))
 # What is committed of each full-resolution run: its census at every
 # snapshot and the catalogue of its largest fragments at the end.
 $(DOCS)/outcome/full_%_census.csv: $(OUT_DIR)/full_%/outcome.csv
