@@ -175,6 +175,8 @@ struct CandidateBuffer {
       const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(live, cy + k));
       const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(live, cz + k));
       const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      // (the widening is masked as well only because GCC 12 warns, wrongly,
+      // that the unmasked form reads an uninitialised register)
       const __m512i id = idx ? _mm512_maskz_cvtepu32_epi64(live, _mm256_maskz_loadu_epi32(live, idx + k))
                              : _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(k)), lane);
       const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ) & _mm512_cmpneq_epi64_mask(id, va);

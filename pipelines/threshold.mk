@@ -109,7 +109,11 @@ TH_FULL_V ?= 10 12.5
 # The full-resolution rows' variants are outcome.mk's: default (collide's
 # default; the committed rows ran the switch's own pass, the default then:
 # their collide_version in threshold_runs.csv) and lagged (the switch lagged
-# by one step).
+# by one step). Since d2aab28 the default is the lagged switch: a rerun from
+# nothing makes the default and lagged rows (here and at quarter and half
+# resolution) from the same physics twice, and the pass's only as the
+# variant lfbalsara (quarter, half). The committed default rows stay the
+# pass's until they are rerun.
 TH_FULL_VARIANTS := default lagged
 threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.csv $(DOCS)/outcome/threshold_runs.csv \
            $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(foreach s,$(TH_FULL_VARIANTS),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
