@@ -11,6 +11,8 @@ class CubicSpline {
  public:
   explicit CubicSpline(double h) : h_(h), inv_h_(1.0 / h), norm_(8.0 / (M_PI * h * h * h)) {}
   double support() const { return h_; }
+  double inv_h() const { return inv_h_; }  // 1/h [1/m]
+  double norm() const { return norm_; }    // 8/(pi h^3) [1/m^3]
   // W(r) [1/m^3]
   double value(double r) const {
     double q = r * inv_h_;

@@ -8,7 +8,10 @@
 //   Jaumann rate    dS/dt = 2 mu (D - tr(D) I/3) + W S - S W  (Sect. 3)
 // with sigma = -p I + S (paper Eq. 3). The stress is known at the start of a
 // stage, so one pass suffices. Each particle writes only its own rates, so
-// the result is the same bits for any number of threads.
+// the result is the same bits for any number of threads. The production
+// scene's terms (viscosity, with or without the switch, and nothing else)
+// run a hand-vectorised pair loop (pair_sums_avx512.hpp) with the same
+// formulas, which differs from the generic loop by rounding only.
 //
 // Template flags select the optional terms once at start-up; a disabled term
 // is compiled out of the pair loop. Two formulation alternatives of MODEL.md
@@ -44,6 +47,8 @@
 
 #include "cell_grid.hpp"
 #include "kernel.hpp"
+#include "neighbour_records.hpp"
+#include "pair_sums_avx512.hpp"
 #include "particles.hpp"
 
 namespace dustsph {
@@ -61,6 +66,9 @@ struct SphParams {
   // Balsara's factors from the previous evaluation (Rates::av_switch) rather
   // than from a pass of their own (sph.av_switch = "balsara_lagged").
   bool lagged_switch = false;
+  // The vector pair loop where it covers the scene's terms (vector_pairs());
+  // false runs the generic loop, the reference of the unit tests.
+  bool vector_pairs = true;
 };
 
 // Time derivatives of the state, and what the step-size control needs.
@@ -91,6 +99,7 @@ struct StageScratch {
   std::vector<double> vol, bulk_speed, shear_modulus, long_speed;
   std::vector<double> stress_scale;  // the von Mises factor the rates apply to S (1: none)
   std::vector<double> av_switch;  // Balsara factor f_a (Switch only)
+  NeighbourRecords records;       // the vector pair loop's view of each particle
 };
 
 // The neighbours of one particle: their indices, in candidate order (one
@@ -364,6 +373,37 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
   }
 }
 
+// Each particle's record for the vector pair loop (neighbour_records.hpp):
+// x, v, m, rho, sigma/rho^2, the viscosity's sound speed and Balsara's
+// factor (1 without the switch).
+inline void write_records(const Particles& p, StageScratch& s, bool with_switch) {
+  const std::size_t n = p.size();
+  s.records.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    double* r = s.records.record(a);
+    r[kRecX] = p.pos[0][a], r[kRecY] = p.pos[1][a], r[kRecZ] = p.pos[2][a];
+    r[kRecVx] = p.vel[0][a], r[kRecVy] = p.vel[1][a], r[kRecVz] = p.vel[2][a];
+    r[kRecMass] = p.mass[a], r[kRecRho] = p.density[a];
+    for (std::size_t c = 0; c < 6; ++c) r[kRecP0 + c] = s.P[c][a];
+    r[kRecC] = s.bulk_speed[a];
+    r[kRecSwitch] = with_switch ? s.av_switch[a] : 1.0;
+  }
+}
+
+// The vector pair loop (pair_sums_avx512.hpp) covers the production scene's
+// terms: the artificial viscosity with or without Balsara's switch, and
+// none of the other optional terms. Every other combination, and a build
+// without AVX-512, runs the generic loop.
+template <bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity>
+constexpr bool vector_pairs() {
+#if defined(__AVX512F__)
+  return Viscosity && !ArtificialStress && !Xsph && !Correct && !MassContinuity;
+#else
+  return false;
+#endif
+}
+
 template <class Law, bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity,
           bool Switch = false>
 void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const Law& law, const SphParams& sp,
@@ -382,6 +422,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       balsara_factors(p, grid, reach, sp.h, s);
   }
   if (lagged) out.av_switch.resize(n);
+  constexpr bool kVector = vector_pairs<Viscosity, ArtificialStress, Xsph, Correct, MassContinuity>();
+  const bool vector = kVector && sp.vector_pairs;
+  if (vector) write_records(p, s, Switch);
 
   const CubicSpline kernel(sp.h);
   const double h = sp.h, h2 = h * h, eta2 = 0.01 * h2;
@@ -390,9 +433,11 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   const auto &vx = p.vel[0], &vy = p.vel[1], &vz = p.vel[2];
 
   // The neighbours within the support are selected branch-free; then the
-  // physics, branch-free, in SIMD lanes, the neighbours' values gathered
-  // straight from the particle arrays.
-  const auto pair_loop = [&](std::uint32_t a, const std::int64_t* __restrict bidx, std::size_t m) {
+  // physics, branch-free, in SIMD lanes: for the production scene's terms
+  // in the vector pair loop (pair_sums_avx512.hpp, the neighbours' values
+  // from their records), otherwise in the generic loop below, the
+  // neighbours' values gathered straight from the particle arrays.
+  const auto pair_loop = [&](std::uint32_t a, std::int64_t* __restrict bidx, std::size_t m) {
     const double xa = x[a], ya = y[a], za = z[a];
     const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
     const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
@@ -406,65 +451,79 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double ax = 0, ay = 0, az = 0, mu_max = 0, wx = 0, wy = 0, wz = 0;
     double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;  // M_a (symmetric: xx xy xz yy yz zz)
     double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
-    const double* __restrict vol = s.vol.data();
-    const double* __restrict mass = p.mass.data();
-    const double* __restrict rho = p.density.data();
-    const double* __restrict c_bulk = s.bulk_speed.data();
-    const double* __restrict P0 = s.P[0].data();
-    const double* __restrict P1 = s.P[1].data();
-    const double* __restrict P2 = s.P[2].data();
-    const double* __restrict P3 = s.P[3].data();
-    const double* __restrict P4 = s.P[4].data();
-    const double* __restrict P5 = s.P[5].data();
+#if defined(__AVX512F__)
+    if (kVector && vector) {
+      const std::size_t m8 = (m + 7) / 8 * 8;
+      for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
+      const PairConstants pc{h, eta2, sp.alpha, sp.beta, kernel.inv_h(), kernel.norm()};
+      PairSums sums;
+      pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pc, sums);
+      G0 = sums.G[0], G1 = sums.G[1], G2 = sums.G[2], G3 = sums.G[3], G4 = sums.G[4], G5 = sums.G[5];
+      G6 = sums.G[6], G7 = sums.G[7], G8 = sums.G[8];
+      ax = sums.acc[0], ay = sums.acc[1], az = sums.acc[2], mu_max = sums.mu_max;
+    } else
+#endif
+    {
+      const double* __restrict vol = s.vol.data();
+      const double* __restrict mass = p.mass.data();
+      const double* __restrict rho = p.density.data();
+      const double* __restrict c_bulk = s.bulk_speed.data();
+      const double* __restrict P0 = s.P[0].data();
+      const double* __restrict P1 = s.P[1].data();
+      const double* __restrict P2 = s.P[2].data();
+      const double* __restrict P3 = s.P[3].data();
+      const double* __restrict P4 = s.P[4].data();
+      const double* __restrict P5 = s.P[5].data();
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
-                            div_mass) reduction(max : mu_max)
-    for (std::size_t q = 0; q < m; ++q) {
-      const std::int64_t b = bidx[q];
-      const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
-      // the same r^2 as the selection's
-      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-      const double r = std::sqrt(r2);
-      const double F = kernel.gradient_factor_nonzero(r);
-      const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
-      const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
-      const double Vb = vol[b];
-      // (v_b - v_a) (x) grad W = -v_ab (x) grad W
-      G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
-      G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
-      G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
-      if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
-        const double VF = -Vb * F;
-        M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
-        M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
-      }
-      if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
-      double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
-      double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
-      if (ArtificialStress) {
-        const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
-        Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
-        Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
-        Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
-      }
-      if (Viscosity) {
-        // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
-        // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
-        const double vdotx = ux * dx + uy * dy + uz * dz;
-        const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
-        const double c_ab = 0.5 * (ca + c_bulk[b]);
-        const double rho_ab = 0.5 * (rho_a + rho[b]);
-        double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
-        if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
-        Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
-        mu_max = std::max(mu_max, -mu);
-      }
-      const double mb = mass[b];
-      ax += mb * (Txx * gx + Txy * gy + Txz * gz);
-      ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
-      az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
-      if (Xsph) {
-        const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
-        wx -= w * ux, wy -= w * uy, wz -= w * uz;
+                              div_mass) reduction(max : mu_max)
+      for (std::size_t q = 0; q < m; ++q) {
+        const std::int64_t b = bidx[q];
+        const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
+        // the same r^2 as the selection's
+        const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+        const double r = std::sqrt(r2);
+        const double F = kernel.gradient_factor_nonzero(r);
+        const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
+        const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
+        const double Vb = vol[b];
+        // (v_b - v_a) (x) grad W = -v_ab (x) grad W
+        G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
+        G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
+        G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
+        if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
+          const double VF = -Vb * F;
+          M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
+          M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
+        }
+        if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
+        double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
+        double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
+        if (ArtificialStress) {
+          const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
+          Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
+          Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
+          Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
+        }
+        if (Viscosity) {
+          // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
+          // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
+          const double vdotx = ux * dx + uy * dy + uz * dz;
+          const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
+          const double c_ab = 0.5 * (ca + c_bulk[b]);
+          const double rho_ab = 0.5 * (rho_a + rho[b]);
+          double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
+          if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
+          Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
+          mu_max = std::max(mu_max, -mu);
+        }
+        const double mb = mass[b];
+        ax += mb * (Txx * gx + Txy * gy + Txz * gz);
+        ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
+        az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
+        if (Xsph) {
+          const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
+          wx -= w * ux, wy -= w * uy, wz -= w * uz;
+        }
       }
     }
     double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};

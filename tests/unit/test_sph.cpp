@@ -351,3 +351,86 @@ TEST(SphRates, SameBitsInAnyParticleOrder) {
     for (int c = 0; c < 6; ++c) ASSERT_EQ(sorted.dS[c][i], unsorted.dS[c][a]);
   }
 }
+
+namespace {
+
+// The rates of the production scene's terms (viscosity, with or without
+// Balsara's switch) on a jittered block with random velocities, densities
+// and stresses, from the vector pair loop or from the generic loop.
+template <bool Switch>
+Rates viscous_rates(const Particles& p, bool vector_pairs) {
+  ElasticLaw law{1e5, 5e4, kRhoS};
+  SphParams sp;
+  sp.h = kH, sp.alpha = 1, sp.beta = 2, sp.dx = kDx, sp.vector_pairs = vector_pairs;
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  StageScratch s;
+  Rates r;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, Switch>(p, grid, 2, law, sp, s, r);
+  return r;
+}
+
+Particles jittered_block(int n_side, std::uint64_t seed) {
+  Particles p = lattice_block(n_side);
+  Rng rng(seed);
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    for (int d = 0; d < 3; ++d) p.pos[d][a] += 0.2 * kDx * (rng.uniform() - 0.5), p.vel[d][a] = rng.uniform() - 0.5;
+    p.density[a] *= 1 + 0.01 * (rng.uniform() - 0.5);
+    for (int c = 0; c < 6; ++c) p.stress[c][a] = 100 * (rng.uniform() - 0.5);
+  }
+  return p;
+}
+
+// max_a |x_a - y_a| / max_a |y_a|
+double relative_gap(const std::vector<double>& x, const std::vector<double>& y) {
+  double gap = 0, scale = 0;
+  for (std::size_t a = 0; a < y.size(); ++a) gap = std::max(gap, std::abs(x[a] - y[a])), scale = std::max(scale, std::abs(y[a]));
+  return gap / scale;
+}
+
+template <bool Switch>
+void expect_vector_loop_matches_generic() {
+  const Particles p = jittered_block(9, 21);
+  const Rates vec = viscous_rates<Switch>(p, true), gen = viscous_rates<Switch>(p, false);
+  for (int d = 0; d < 3; ++d) EXPECT_LT(relative_gap(vec.dvel[d], gen.dvel[d]), 1e-13) << "dv/dt " << d;
+  EXPECT_LT(relative_gap(vec.drho, gen.drho), 1e-13);
+  for (int c = 0; c < 6; ++c) EXPECT_LT(relative_gap(vec.dS[c], gen.dS[c]), 1e-13) << "dS/dt " << c;
+  EXPECT_LT(relative_gap(vec.signal, gen.signal), 1e-14);
+  EXPECT_EQ(vec.interactions, gen.interactions);
+  // Pairwise momentum conservation holds in the vector loop as well.
+  double sum[3] = {0, 0, 0}, scale = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) sum[d] += p.mass[a] * vec.dvel[d][a], scale += std::abs(p.mass[a] * vec.dvel[d][a]);
+  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(sum[d]), 1e-13 * scale);
+}
+
+}  // namespace
+
+TEST(SphRates, VectorPairLoopMatchesTheGenericLoop) {
+  // The same rates to round-off (the order of the sums differs), with the
+  // switch and without.
+  expect_vector_loop_matches_generic<true>();
+  expect_vector_loop_matches_generic<false>();
+}
+
+TEST(SphRates, VectorPairLoopSameBitsInAnyParticleOrder) {
+  // Each particle's sums depend only on its neighbours and their order, not
+  // on where the particles lie in the arrays (nor on the threads).
+  Particles p = jittered_block(8, 13);
+  std::vector<std::uint32_t> shuffle(p.size());
+  for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = std::uint32_t((i * 7919) % shuffle.size());
+  p.permute(shuffle);
+  Rates unsorted = viscous_rates<true>(p, true);
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  ASSERT_FALSE(grid.sorted());
+  Particles q = p;
+  q.permute(grid.order());
+  Rates sorted = viscous_rates<true>(q, true);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::uint32_t a = grid.order()[i];
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(sorted.dvel[d][i], unsorted.dvel[d][a]);
+    ASSERT_EQ(sorted.drho[i], unsorted.drho[a]);
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(sorted.dS[c][i], unsorted.dS[c][a]);
+  }
+}
