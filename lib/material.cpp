@@ -1,6 +1,7 @@
 #include "material.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "error.hpp"
 #include "scene.hpp"
@@ -30,7 +31,9 @@ ElasticParams ElasticParams::from(const Scene& s) {
   return {s.real("material.bulk_modulus"), s.real("material.shear_modulus"), s.real("material.rho_s")};
 }
 
-PorousMaterial::PorousMaterial(const PorousParams& p) : p_(p), exponent_(p.delta * std::log(10.0)) {}
+PorousMaterial::PorousMaterial(const PorousParams& p) : p_(p), exponent_(p.delta * std::log(10.0)) {
+  if (p.gamma >= 1 && p.gamma <= 16 && p.gamma == std::floor(p.gamma)) integer_gamma_ = int(p.gamma);
+}
 
 double PorousMaterial::reset_reference(double phi, double limit, double x) const {
   // F(x) = x (1 + limit/K(x)) - phi, F'(x) = 1 + (1 - gamma) limit/K(x).
@@ -45,10 +48,10 @@ double PorousMaterial::reset_reference(double phi, double limit, double x) const
   return x;
 }
 
-double PorousMaterial::commit(double phi, double& phi0, Regime& regime) const {
+double PorousMaterial::commit(double phi, double& phi0, const Strengths& limits, Regime& regime) const {
   // The trial and its branch as inside a step; off the elastic window phi0 is
   // reset onto the elastic line through (phi, Sigma) or (phi, T).
-  const double p = pressure(phi, phi0, true, &regime);
+  const double p = pressure(phi, phi0, &limits, &regime);
   if (regime != Regime::Elastic) phi0 = reset_reference(phi, p, phi0);
   return p;
 }

@@ -28,8 +28,15 @@ class PorousMaterial {
  public:
   explicit PorousMaterial(const PorousParams& p);
 
-  // K(phi) = K0 (phi/phi_rbd)^gamma  (paper Eq. 5)
-  double bulk_modulus(double phi) const { return p_.K0 * std::pow(phi / p_.phi_rbd, p_.gamma); }
+  // K(phi) = K0 (phi/phi_rbd)^gamma  (paper Eq. 5); an integer gamma (the
+  // paper's 4) by multiplications, which cost a tenth of a pow.
+  double bulk_modulus(double phi) const {
+    const double x = phi / p_.phi_rbd;
+    if (integer_gamma_ == 0) return p_.K0 * std::pow(x, p_.gamma);
+    double xn = x;
+    for (int k = 1; k < integer_gamma_; ++k) xn *= x;
+    return p_.K0 * xn;
+  }
   double shear_modulus(double phi) const { return p_.shear_ratio * bulk_modulus(phi); }
   // Sigma(phi) (paper Eq. 6, with the extensions of MODEL.md Sect. 1)
   double compressive_strength(double phi) const {
@@ -38,7 +45,12 @@ class PorousMaterial {
     return p_.p_m * std::pow((p_.phi_max - p_.phi_min) / (p_.phi_max - f) - 1.0, exponent_);
   }
   // T(phi) = -10^(2.8 + 1.48 phi) Pa  (paper Eq. 7), negative
-  double tensile_strength(double phi) const { return -std::pow(10.0, p_.tensile_a + p_.tensile_b * phi); }
+  double tensile_strength(double phi) const { return -std::exp(kLn10 * (p_.tensile_a + p_.tensile_b * phi)); }
+  // Sigma(phi) and T(phi) together, for the callers that need both at one phi.
+  struct Strengths {
+    double sigma, tension;  // [Pa]; tension < 0
+  };
+  Strengths strengths(double phi) const { return {compressive_strength(phi), tensile_strength(phi)}; }
   // dSigma/dphi and dT/dphi [Pa]: the derivatives of paper Eqs. 6 and 7, the
   // slopes of the plastic paths of Eq. 9 (MODEL.md Sects. 1-2).
   double compressive_slope(double phi) const {
@@ -47,30 +59,36 @@ class PorousMaterial {
     const double g = (p_.phi_max - p_.phi_min) / (p_.phi_max - phi);
     return compressive_strength(phi) * exponent_ * g / ((g - 1.0) * (p_.phi_max - phi));
   }
-  double tensile_slope(double phi) const { return std::log(10.0) * p_.tensile_b * tensile_strength(phi); }
+  double tensile_slope(double phi) const { return kLn10 * p_.tensile_b * tensile_strength(phi); }
   // Y(phi) = sqrt(Sigma |T|)  (paper Eq. 8)
-  double shear_strength(double phi) const {
-    return std::sqrt(compressive_strength(phi) * -tensile_strength(phi));
-  }
+  double shear_strength(double phi) const { return shear_strength(strengths(phi)); }
+  static double shear_strength(const Strengths& s) { return std::sqrt(s.sigma * -s.tension); }
 
   // Pressure inside a step: the elastic trial from the committed phi0,
   // limited to [T(phi), Sigma(phi)] when plastic (MODEL.md Sect. 2, choice).
   // `path`, if given, says which branch of Eq. 9 the pressure is on.
   double pressure(double phi, double phi0, bool plastic, Regime* path = nullptr) const {
+    if (!plastic) return pressure(phi, phi0, nullptr, path);
+    const Strengths limits = strengths(phi);
+    return pressure(phi, phi0, &limits, path);
+  }
+  // The same with the window [T(phi), Sigma(phi)] given (null: elastic).
+  double pressure(double phi, double phi0, const Strengths* limits, Regime* path) const {
     const double p = bulk_modulus(phi0) * (phi / phi0 - 1.0);
     Regime r = Regime::Elastic;
     double out = p;
-    if (plastic) {
-      const double sigma = compressive_strength(phi), t = tensile_strength(phi);
-      if (p > sigma) out = sigma, r = Regime::Compaction;
-      else if (p < t) out = t, r = Regime::Tension;
+    if (limits) {
+      if (p > limits->sigma) out = limits->sigma, r = Regime::Compaction;
+      else if (p < limits->tension) out = limits->tension, r = Regime::Tension;
     }
     if (path) *path = r;
     return out;
   }
   // The end-of-step update: the pressure, and phi0 reset on the elastic line
-  // through (phi, Sigma) or (phi, T) when the trial leaves the window.
-  double commit(double phi, double& phi0, Regime& regime) const;
+  // through (phi, Sigma) or (phi, T) when the trial leaves the window
+  // (limits = strengths(phi)).
+  double commit(double phi, double& phi0, Regime& regime) const { return commit(phi, phi0, strengths(phi), regime); }
+  double commit(double phi, double& phi0, const Strengths& limits, Regime& regime) const;
 
   // Critical filling factors of the elastic window of phi0 (Eq. 9).
   double phi_c_plus(double phi0) const;
@@ -81,8 +99,10 @@ class PorousMaterial {
  private:
   // Solves phi0 = phi / (1 + limit / K(phi0)) for phi0 by Newton's method.
   double reset_reference(double phi, double limit, double phi0_start) const;
+  static constexpr double kLn10 = 2.302585092994045684;  // ln 10
   PorousParams p_;
-  double exponent_;  // Delta ln 10
+  double exponent_;       // Delta ln 10
+  int integer_gamma_ = 0;  // gamma where it is an integer in [1, 16], else 0
 };
 
 // Linear elastic solid for the validation scenes: p = K (rho/rho0 - 1).

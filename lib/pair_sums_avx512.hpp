@@ -13,7 +13,8 @@
 // time as records (neighbour_records.hpp): sixteen aligned 512-bit loads and
 // two 8 x 8 transposes give the sixteen values of eight neighbours.
 //
-// The neighbour list is padded to a multiple of eight with a itself: a
+// The neighbour list (which holds a itself once, see for_each_neighbourhood)
+// is padded to a multiple of eight with a as well: a
 // pair (a, a) adds exact zeros (x_aa = v_aa = 0, grad W = F x_aa = 0, and
 // mu = 0), so no lane needs a mask. The sums are reduced in a fixed order,
 // so the result depends only on the neighbour list: the same bits for any

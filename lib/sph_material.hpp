@@ -3,6 +3,7 @@
 // has no branch on the material.
 #pragma once
 #include <cmath>
+#include <limits>
 
 #include "material.hpp"
 
@@ -14,6 +15,7 @@ struct ConstitutiveState {
   double shear_modulus;  // mu [Pa]
   double bulk_speed;     // sqrt(K/rho) [m/s], for the artificial viscosity
   double long_speed;     // sqrt((K + 4 mu/3)/rho) [m/s], for the Courant limit
+  double shear_strength; // Y(phi) [Pa] of the von Mises limiter (infinite without one)
 };
 
 // The von Mises limiter S <- f S (MODEL.md Sect. 3). The paper's form,
@@ -32,23 +34,27 @@ enum class YieldLimiter { Paper, SquareRoot };
 enum class ViscositySpeed { Bulk, Tangent };
 
 struct PorousLaw {
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   PorousMaterial material;
   double rho_s;
   bool plastic;
   YieldLimiter limiter = YieldLimiter::Paper;
   ViscositySpeed av_speed = ViscositySpeed::Bulk;
+  // Sigma(phi) and T(phi) are evaluated once, for the pressure and for Y.
   ConstitutiveState evaluate(double rho, double phi0) const {
     double phi = rho / rho_s;
     double k = material.bulk_modulus(phi);
     double mu = material.params().shear_ratio * k;
     Regime path;
-    const double p = material.pressure(phi, phi0, plastic, &path);
+    const PorousMaterial::Strengths limits =
+        plastic ? material.strengths(phi) : PorousMaterial::Strengths{kNoLimit, -kNoLimit};
+    const double p = material.pressure(phi, phi0, plastic ? &limits : nullptr, &path);
     double c_av = std::sqrt(k / rho);
     if (av_speed == ViscositySpeed::Tangent && path == Regime::Compaction)
       c_av = std::min(c_av, std::sqrt(material.compressive_slope(phi) / rho_s));
     else if (av_speed == ViscositySpeed::Tangent && path == Regime::Tension)
       c_av = std::min(c_av, std::sqrt(-material.tensile_slope(phi) / rho_s));
-    return {p, mu, c_av, std::sqrt((k + 4.0 / 3.0 * mu) / rho)};
+    return {p, mu, c_av, std::sqrt((k + 4.0 / 3.0 * mu) / rho), PorousMaterial::shear_strength(limits)};
   }
   // End of step: phi0 reset (Sect. 2) and the von Mises limiter (Sect. 3),
   // S <- f S, f = min(Y^2 / (3 J2), 1) or its square root. Returns true when
@@ -56,9 +62,10 @@ struct PorousLaw {
   bool commit(double rho, double& phi0, double* S) const {
     if (!plastic) return false;
     double phi = rho / rho_s;
+    const PorousMaterial::Strengths limits = material.strengths(phi);
     Regime regime;
-    material.commit(phi, phi0, regime);
-    const double f = yield_factor(rho, S);
+    material.commit(phi, phi0, limits, regime);
+    const double f = limiter_factor(PorousMaterial::shear_strength(limits), S);
     if (f < 1.0)
       for (int c = 0; c < 6; ++c) S[c] *= f;
     return f < 1.0 || regime != Regime::Elastic;
@@ -66,9 +73,12 @@ struct PorousLaw {
   // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
   // surface, Y = sqrt(Sigma(phi) |T(phi)|) of the current phi).
   double yield_factor(double rho, const double* S) const {
+    return plastic ? limiter_factor(material.shear_strength(rho / rho_s), S) : 1.0;
+  }
+  // The same with Y given (ConstitutiveState::shear_strength).
+  double limiter_factor(double y, const double* S) const {
     if (!plastic) return 1.0;
     const double j2 = 0.5 * (S[0] * S[0] + S[3] * S[3] + S[5] * S[5]) + S[1] * S[1] + S[2] * S[2] + S[4] * S[4];
-    const double y = material.shear_strength(rho / rho_s);
     if (!(3.0 * j2 > y * y)) return 1.0;
     const double f = y * y / (3.0 * j2);
     return limiter == YieldLimiter::SquareRoot ? std::sqrt(f) : f;
@@ -81,10 +91,11 @@ struct ElasticLaw {
   double bulk_modulus, shear_modulus, rho_s;
   ConstitutiveState evaluate(double rho, double phi0) const {
     return {bulk_modulus * (rho / (phi0 * rho_s) - 1.0), shear_modulus, std::sqrt(bulk_modulus / rho),
-            std::sqrt((bulk_modulus + 4.0 / 3.0 * shear_modulus) / rho)};
+            std::sqrt((bulk_modulus + 4.0 / 3.0 * shear_modulus) / rho), std::numeric_limits<double>::infinity()};
   }
   bool commit(double, double&, double*) const { return false; }
   double yield_factor(double, const double*) const { return 1.0; }
+  double limiter_factor(double, const double*) const { return 1.0; }
 };
 
 }  // namespace dustsph

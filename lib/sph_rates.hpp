@@ -82,7 +82,7 @@ struct Rates {
   // velocity gradient, the factor of the next evaluation. The integrator
   // permutes it with the particles and carries it through a checkpoint.
   std::vector<double> av_switch;
-  std::size_t interactions = 0;             // pairs evaluated (a, b), b != a
+  std::size_t interactions = 0;             // pairs evaluated (a, b), b != a (not the zero pair (a, a))
   void resize(std::size_t n, bool xsph) {
     for (auto& c : dvel) c.resize(n);
     for (auto& c : dpos) c.resize(xsph ? n : 0);
@@ -148,17 +148,18 @@ struct CandidateBuffer {
     });
   }
 
-  // Writes the candidates b != a closer than sqrt(h2) to (xa, ya, za) to
-  // `out`, in candidate order; returns their number. `out` has room for
-  // size + 8 entries (the vector selection's overhang).
-  std::size_t select(std::uint32_t a, double xa, double ya, double za, double h2, const std::vector<double>& px,
+  // Writes the candidates closer than sqrt(h2) to (xa, ya, za) to `out`, in
+  // candidate order (a particle there is among them: r = 0); returns their
+  // number. `out` has room for size + 8 entries (the vector selection's
+  // overhang).
+  std::size_t select(double xa, double ya, double za, double h2, const std::vector<double>& px,
                      const std::vector<double>& py, const std::vector<double>& pz, std::int64_t* out) const {
     std::size_t m = 0;
     if (in_place) {
       for (std::size_t r = 0; r < run_begin.size(); ++r)
-        m = select_run(a, xa, ya, za, h2, px.data(), py.data(), pz.data(), nullptr, run_begin[r], run_end[r], out, m);
+        m = select_run(xa, ya, za, h2, px.data(), py.data(), pz.data(), nullptr, run_begin[r], run_end[r], out, m);
     } else {
-      m = select_run(a, xa, ya, za, h2, x.data(), y.data(), z.data(), index.data(), 0, std::uint32_t(size), out, m);
+      m = select_run(xa, ya, za, h2, x.data(), y.data(), z.data(), index.data(), 0, std::uint32_t(size), out, m);
     }
     return m;
   }
@@ -166,49 +167,62 @@ struct CandidateBuffer {
  private:
   // The candidates k in [k0, k1) of the arrays (cx, cy, cz), with particle
   // index idx[k] (or k itself when idx is null), appended to out[m...].
-  static std::size_t select_run(std::uint32_t a, double xa, double ya, double za, double h2, const double* cx,
-                                const double* cy, const double* cz, const std::uint32_t* idx, std::uint32_t k0,
-                                std::uint32_t k1, std::int64_t* out, std::size_t m) {
+  static std::size_t select_run(double xa, double ya, double za, double h2, const double* cx, const double* cy,
+                                const double* cz, const std::uint32_t* idx, std::uint32_t k0, std::uint32_t k1,
+                                std::int64_t* out, std::size_t m) {
     std::uint32_t k = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-    // Eight candidates a lane-set (the last one masked): the distance test as
-    // a mask, the selected (64-bit) indices compressed in a register (a
-    // compress straight to memory is slow on some processors) and stored
-    // unmasked.
+    // Eight candidates a lane-set: the distance test as a mask, the selected
+    // (64-bit) indices compressed in a register (a compress straight to
+    // memory is slow on some processors) and stored unmasked; the last,
+    // partial lane-set masked. (The widening of the copied indices is
+    // masked even where every lane is live only because GCC 12 warns,
+    // wrongly, that the unmasked form reads an uninitialised register.)
     const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
     const __m512d vh2 = _mm512_set1_pd(h2);
-    const __m512i va = _mm512_set1_epi64(std::int64_t(a)), lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
-    for (; k < k1; k += 8) {
-      const __mmask8 live = k1 - k >= 8 ? __mmask8(0xff) : __mmask8((1u << (k1 - k)) - 1);
+    const __m512i eight = _mm512_set1_epi64(8);
+    __m512i id = _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(k0)), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7));
+    for (; k + 8 <= k1; k += 8, id = _mm512_add_epi64(id, eight)) {
+      const __m512d dx = _mm512_sub_pd(vxa, _mm512_loadu_pd(cx + k));
+      const __m512d dy = _mm512_sub_pd(vya, _mm512_loadu_pd(cy + k));
+      const __m512d dz = _mm512_sub_pd(vza, _mm512_loadu_pd(cz + k));
+      const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      const __m512i ids =
+          idx ? _mm512_maskz_cvtepu32_epi64(0xff, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + k))) : id;
+      const __mmask8 keep = _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ);
+      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, ids));
+      m += std::size_t(__builtin_popcount(keep));
+    }
+    if (k < k1) {
+      const __mmask8 live = __mmask8((1u << (k1 - k)) - 1);
       const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(live, cx + k));
       const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(live, cy + k));
       const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(live, cz + k));
       const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-      // (the widening is masked as well only because GCC 12 warns, wrongly,
-      // that the unmasked form reads an uninitialised register)
-      const __m512i id = idx ? _mm512_maskz_cvtepu32_epi64(live, _mm256_maskz_loadu_epi32(live, idx + k))
-                             : _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(k)), lane);
-      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ) & _mm512_cmpneq_epi64_mask(id, va);
-      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, id));
+      const __m512i ids = idx ? _mm512_maskz_cvtepu32_epi64(live, _mm256_maskz_loadu_epi32(live, idx + k)) : id;
+      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ);
+      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, ids));
       m += std::size_t(__builtin_popcount(keep));
     }
 #else
     for (; k < k1; ++k) {
       const double dx = xa - cx[k], dy = ya - cy[k], dz = za - cz[k];
       const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-      const std::uint32_t b = idx ? idx[k] : k;
-      out[m] = std::int64_t(b);
-      m += (r2 < h2) & (b != a);
+      out[m] = std::int64_t(idx ? idx[k] : k);
+      m += r2 < h2;
     }
 #endif
     return m;
   }
 };
 
-// Calls f(a, nb, m) for every particle a with the indices nb[0 .. m) of its
-// neighbours b != a closer than sqrt(h2), in candidate order, and returns
-// the number of pairs. The cells are shared among the threads; each particle
-// is visited once, by one thread, so f may write particle a's values.
+// Calls f(a, nb, m) for every particle a with the indices nb[0 .. m) of the
+// particles closer than sqrt(h2), in candidate order, a itself among them,
+// and returns the number of pairs (a, b), b != a. Every loop over nb adds
+// exact zeros for the pair (a, a) (x_aa = v_aa = 0, so grad W_aa = 0 and
+// mu_aa = 0), so a needs no test of its own in the selection. The cells are
+// shared among the threads; each particle is visited once, by one thread,
+// so f may write particle a's values.
 template <class F>
 std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int reach, double h2, F&& f) {
   const auto& order = grid.order();
@@ -226,8 +240,8 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
       nb.reserve(cb.size);
       for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
         const std::uint32_t a = order[k];
-        const std::size_t m = cb.select(a, x[a], y[a], z[a], h2, x, y, z, nb.index.data());
-        pairs += m;
+        const std::size_t m = cb.select(x[a], y[a], z[a], h2, x, y, z, nb.index.data());
+        pairs += m - 1;
         f(a, nb.index.data(), m);
       }
     }
@@ -345,7 +359,7 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
     for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
     // The rates see S within the yield surface, as they see p on the branch
     // of Eq. 9, when the scheme asks for it (SphParams::yield_limited_rates).
-    const double f = sp.yield_limited_rates ? law.yield_factor(rho, S) : 1.0;
+    const double f = sp.yield_limited_rates ? law.limiter_factor(st.shear_strength, S) : 1.0;
     s.stress_scale[a] = f;
     for (double& c : S) c *= f;
     // sigma = -p I + S (Eq. 3), stored as sigma / rho^2.

@@ -281,7 +281,7 @@ TEST(SphRates, LaggedSwitchFactorIsThePassFactorOfTheSameState) {
 
 TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
   // The branch-free (and, with AVX-512, vector) selection keeps exactly the
-  // candidates b != a with r^2 < h^2, in candidate order, for runs whose
+  // candidates with r^2 < h^2, a itself among them, in candidate order, for runs whose
   // lengths are and are not multiples of the vector width; with the arrays
   // in cell order (candidates read in place) and not (copied).
   Rng rng(11);
@@ -312,9 +312,9 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
         std::vector<std::uint32_t> want;
         for (std::uint32_t b : cand) {
           const double dx = p.pos[0][a] - p.pos[0][b], dy = p.pos[1][a] - p.pos[1][b], dz = p.pos[2][a] - p.pos[2][b];
-          if (b != a && std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
+          if (std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
         }
-        const std::size_t m = cb.select(a, p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
+        const std::size_t m = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
                                         p.pos[2], nb.index.data());
         ASSERT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
         total += m;
