@@ -18,6 +18,7 @@
 
 BENCH_DIR      := $(DOCS)/bench
 BENCH_STEPS    ?= 3
+BENCH_PAIRS    ?= 5
 BENCH_BASELINE ?= 3406b4c
 BENCH_BASE_DIR := $(ROOT)/build/baseline/$(BENCH_BASELINE)
 BENCH_FILES := $(BENCH_DIR)/sphbench_full_t1.txt $(BENCH_DIR)/sphbench_full_t2.txt \
@@ -52,7 +53,9 @@ $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 
 # One run, back to back on the same machine: baseline, Heun, the
 # leapfrog without the switch, the default (lagged switch), the switch's own
-# pass, kernel.
+# pass, kernel; then BENCH_PAIRS alternated pairs of the baseline and the
+# default, whose median ratio is the speed-up that the machine's drift
+# (10 to 30 % between runs minutes apart) disturbs least.
 $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
                            $(ROOT)/build/bench/pairkernel scenes/paper.toml
 	@mkdir -p $(@D)
@@ -62,7 +65,11 @@ $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
 	  echo "== noswitch"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=none; \
 	  echo "== default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
 	  echo "== balsara"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=balsara; \
-	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; } > $@.part
+	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; \
+	  for k in $$(seq $(BENCH_PAIRS)); do \
+	    echo "== pair $$k baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --quiet --config $(BENCH_BASE_DIR)/pipelines/scenes/paper.toml --steps $(BENCH_STEPS); \
+	    echo "== pair $$k default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --quiet --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	  done; } > $@.part
 	mv $@.part $@
 
 $(BENCH_DIR)/step.md: $(BENCH_DIR)/step_raw.txt bench/compare.py

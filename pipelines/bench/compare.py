@@ -21,6 +21,12 @@ def parse(path):
     return head, blocks
 
 
+def median(v):
+    v = sorted(v)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("raw")
@@ -55,6 +61,24 @@ def main():
               "%s particles, %s neighbours, double precision, neighbour list built beforehand): "
               "%.3g interactions/s on %s threads.\n" %
               (k["particles"], k["neighbours_per_particle"], float(k["interactions_per_second"]), k["threads"]))
+    pairs = sorted(int(n.split()[1]) for n in b if n.startswith("pair ") and n.endswith(" default"))
+    if pairs:
+        out.write("\n## Alternated pairs\n\n%d pairs of the baseline and the default, each pair back to back, "
+                  "after the rows above. The machine's speed drifts by 10 to 30 %% between runs minutes apart, "
+                  "so the median of the pairs' ratios is the firmer speed-up.\n\n" % len(pairs))
+        out.write("| pair | baseline s/step | default s/step | default interactions/s | speed-up |\n"
+                  "|---|---|---|---|---|\n")
+        ratios, rates = [], []
+        for k in pairs:
+            rb, rd = b["pair %d baseline" % k], b["pair %d default" % k]
+            ratio = (float(rd["last_dt"]) / float(rd["seconds_per_step"])) / \
+                    (float(rb["last_dt"]) / float(rb["seconds_per_step"]))
+            ratios.append(ratio), rates.append(float(rd["interactions_per_second"]))
+            out.write("| %d | %.3f | %.3f | %.3g | %.2f |\n" % (k, float(rb["seconds_per_step"]),
+                                                               float(rd["seconds_per_step"]), rates[-1], ratio))
+        out.write("\nMedian speed-up **%.2f** (range %.2f to %.2f); median interactions/s of the default "
+                  "**%.3g** (range %.3g to %.3g).\n" % (median(ratios), min(ratios), max(ratios), median(rates),
+                                                       min(rates), max(rates)))
     out.write("\nSimulated seconds per wall hour are 3600 dt / (s/step) with the step dt of the benchmark's last "
               "step (the same for all rows: the bodies at rest, dt = %s s); during a collision dt is smaller "
               "(about 4.4e-5 s), which scales all rows alike. The interactions are counted the same way in "
