@@ -31,7 +31,7 @@ ElasticParams ElasticParams::from(const Scene& s) {
   return {s.real("material.bulk_modulus"), s.real("material.shear_modulus"), s.real("material.rho_s")};
 }
 
-PorousMaterial::PorousMaterial(const PorousParams& p) : p_(p), exponent_(p.delta * std::log(10.0)) {
+PorousMaterial::PorousMaterial(const PorousParams& p) : p_(p), exponent_(p.delta * kLn10) {
   if (p.gamma >= 1 && p.gamma <= 16 && p.gamma == std::floor(p.gamma)) integer_gamma_ = int(p.gamma);
 }
 

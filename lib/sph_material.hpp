@@ -46,9 +46,10 @@ struct PorousLaw {
     double k = material.bulk_modulus(phi);
     double mu = material.params().shear_ratio * k;
     Regime path;
+    // (without plasticity a window of +-infinity, which never binds)
     const PorousMaterial::Strengths limits =
         plastic ? material.strengths(phi) : PorousMaterial::Strengths{kNoLimit, -kNoLimit};
-    const double p = material.pressure(phi, phi0, plastic ? &limits : nullptr, &path);
+    const double p = material.pressure(phi, phi0, &limits, &path);
     double c_av = std::sqrt(k / rho);
     if (av_speed == ViscositySpeed::Tangent && path == Regime::Compaction)
       c_av = std::min(c_av, std::sqrt(material.compressive_slope(phi) / rho_s));
@@ -65,18 +66,15 @@ struct PorousLaw {
     const PorousMaterial::Strengths limits = material.strengths(phi);
     Regime regime;
     material.commit(phi, phi0, limits, regime);
-    const double f = limiter_factor(PorousMaterial::shear_strength(limits), S);
+    const double f = yield_factor(PorousMaterial::shear_strength(limits), S);
     if (f < 1.0)
       for (int c = 0; c < 6; ++c) S[c] *= f;
     return f < 1.0 || regime != Regime::Elastic;
   }
   // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
-  // surface, Y = sqrt(Sigma(phi) |T(phi)|) of the current phi).
-  double yield_factor(double rho, const double* S) const {
-    return plastic ? limiter_factor(material.shear_strength(rho / rho_s), S) : 1.0;
-  }
-  // The same with Y given (ConstitutiveState::shear_strength).
-  double limiter_factor(double y, const double* S) const {
+  // surface), given Y = sqrt(Sigma(phi) |T(phi)|) of the current phi
+  // (ConstitutiveState::shear_strength, paper Eq. 8).
+  double yield_factor(double y, const double* S) const {
     if (!plastic) return 1.0;
     const double j2 = 0.5 * (S[0] * S[0] + S[3] * S[3] + S[5] * S[5]) + S[1] * S[1] + S[2] * S[2] + S[4] * S[4];
     if (!(3.0 * j2 > y * y)) return 1.0;
@@ -95,7 +93,6 @@ struct ElasticLaw {
   }
   bool commit(double, double&, double*) const { return false; }
   double yield_factor(double, const double*) const { return 1.0; }
-  double limiter_factor(double, const double*) const { return 1.0; }
 };
 
 }  // namespace dustsph

@@ -359,7 +359,7 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
     for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
     // The rates see S within the yield surface, as they see p on the branch
     // of Eq. 9, when the scheme asks for it (SphParams::yield_limited_rates).
-    const double f = sp.yield_limited_rates ? law.limiter_factor(st.shear_strength, S) : 1.0;
+    const double f = sp.yield_limited_rates ? law.yield_factor(st.shear_strength, S) : 1.0;
     s.stress_scale[a] = f;
     for (double& c : S) c *= f;
     // sigma = -p I + S (Eq. 3), stored as sigma / rho^2.
@@ -442,6 +442,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
 
   const CubicSpline kernel(sp.h);
   const double h = sp.h, h2 = h * h, eta2 = 0.01 * h2;
+#if defined(__AVX512F__)
+  const PairConstants pair_constants{h, eta2, sp.alpha, sp.beta, kernel.inv_h(), kernel.norm()};
+#endif
   const double inv_w_dx = ArtificialStress ? 1.0 / kernel.value(sp.dx) : 0.0;
   const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
   const auto &vx = p.vel[0], &vy = p.vel[1], &vz = p.vel[2];
@@ -469,9 +472,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     if (kVector && vector) {
       const std::size_t m8 = (m + 7) / 8 * 8;
       for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
-      const PairConstants pc{h, eta2, sp.alpha, sp.beta, kernel.inv_h(), kernel.norm()};
       PairSums sums;
-      pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pc, sums);
+      pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pair_constants, sums);
       G0 = sums.G[0], G1 = sums.G[1], G2 = sums.G[2], G3 = sums.G[3], G4 = sums.G[4], G5 = sums.G[5];
       G6 = sums.G[6], G7 = sums.G[7], G8 = sums.G[8];
       ax = sums.acc[0], ay = sums.acc[1], az = sums.acc[2], mu_max = sums.mu_max;

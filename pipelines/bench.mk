@@ -13,7 +13,8 @@
 # lagged by one step: no pass of its own), the switch with its own pass
 # (sph.av_switch = balsara, the default until the sweep of docs/paper/ was
 # complete), and the plain gather micro-kernel of the same pair physics
-# (bench/pairkernel.cpp).
+# (bench/pairkernel.cpp); then BENCH_PAIRS alternated pairs of the baseline
+# and the default, with their median speed-up and interactions/s.
 # ==============================================================================
 
 BENCH_DIR      := $(DOCS)/bench
