@@ -74,17 +74,39 @@ void Integrator::freeze_kinematic(const Particles& p, Rates& k) const {
     for (int d = 0; d < 3; ++d) k.dvel[d][a] = 0;
     k.drho[a] = 0;
     for (int c = 0; c < 6; ++c) k.dS[c][a] = 0;
+    k.power_pressure[a] = 0, k.power_viscous[a] = 0, k.power_shear[a] = 0;
   }
 }
 
 namespace {
 double seconds_since(double t0) { return omp_get_wtime() - t0; }
+// A serial sum: the same bits for any number of threads.
+double serial_sum(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s;
+}
 }  // namespace
+
+void Integrator::book_step(double viscous_work, double art_stress_work) {
+  ledger_.work_viscosity += viscous_work;
+  ledger_.work_art_stress += art_stress_work;
+  ledger_.work_compaction += serial_sum(step_ledger_.compaction);
+  ledger_.work_tension += serial_sum(step_ledger_.tension);
+  ledger_.work_shear += serial_sum(step_ledger_.shear);
+  ledger_.work_modulus += serial_sum(step_ledger_.modulus);
+}
 
 void Integrator::permute_half_step(const std::vector<std::uint32_t>& order) {
   for (auto& c : vh_) permute_array(c, order, scratch_);
   permute_array(rhoh_, order, scratch_);
   for (auto& c : Sh_) permute_array(c, order, scratch_);
+  permute_array(step_ledger_.bulk_before, order, scratch_);
+  permute_array(step_ledger_.shear_square_before, order, scratch_);
+  permute_array(step_ledger_.compliance_before, order, scratch_);
+  permute_array(step_ledger_.pressure_work, order, scratch_);
+  permute_array(step_ledger_.shear_work, order, scratch_);
+  permute_array(step_ledger_.shear_limited, order, scratch_);
 }
 
 void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
@@ -112,7 +134,7 @@ StepResult Integrator::step(Particles& p, double dt_limit) {
 namespace {
 // The arrays of a set of rates that the leapfrog carries, with their units.
 template <class R, class V>
-std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch) {
+std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch, bool art_stress) {
   std::vector<CarriedArray<V>> out;
   const char* axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], "m/s^2", &k.dvel[d]});
@@ -121,6 +143,11 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch)
   out.push_back({"drho", "kg/m^3/s", &k.drho});
   for (int c = 0; c < 6; ++c) out.push_back({"dS_" + std::to_string(c), "Pa/s", &k.dS[c]});
   out.push_back({"signal", "m/s", &k.signal});
+  out.push_back({"power_pressure", "W", &k.power_pressure});
+  out.push_back({"power_viscous", "W", &k.power_viscous});
+  out.push_back({"power_shear", "W", &k.power_shear});
+  out.push_back({"stress_scale", "1", &k.stress_scale});
+  if (art_stress) out.push_back({"power_art_stress", "W", &k.power_art_stress});
   if (lagged_switch) out.push_back({"av_switch", "1", &k.av_switch});
   return out;
 }
@@ -128,7 +155,8 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch)
 
 std::vector<CarriedArray<const std::vector<double>>> Integrator::carried() const {
   if (!carried_) return {};
-  return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph(), solver_->params().lagged_switch);
+  return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph(), solver_->params().lagged_switch,
+                                                                art_stress());
 }
 
 bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
@@ -138,7 +166,8 @@ bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::v
   const bool lagged = solver_->params().lagged_switch;
   k1_.resize(n, solver_->xsph());
   if (lagged) k1_.av_switch.resize(n);
-  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph(), lagged)) {
+  if (art_stress()) k1_.resize_art_stress(n);
+  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph(), lagged, art_stress())) {
     const std::vector<double>* src = nullptr;
     for (const auto& a : arrays)
       if (a.first == c.name) src = &a.second;
@@ -167,9 +196,16 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   for (auto& c : vh_) c.resize(n);
   rhoh_.resize(n);
   for (auto& c : Sh_) c.resize(n);
+  // The ledger: the bulk energy at the start, the first half of the
+  // trapezoidal rule of the pressure's and the viscosity's work.
+  solver_->begin_ledger(p, step_ledger_);
+  double viscous_power = serial_sum(k1_.power_viscous), art_power = serial_sum(k1_.power_art_stress);
   // Kick to the half step, drift, and predict y_n + dt k_n for the rates.
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
+    step_ledger_.pressure_work[a] = half * k1_.power_pressure[a];
+    step_ledger_.shear_work[a] = half * k1_.power_shear[a];
+    step_ledger_.shear_limited[a] = k1_.stress_scale[a] < 1.0;
     for (int d = 0; d < 3; ++d) {
       const double v = p.vel[d][a], vh = v + half * k1_.dvel[d][a];
       vh_[d][a] = vh;
@@ -196,8 +232,14 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
     for (int d = 0; d < 3; ++d) p.vel[d][a] = vh_[d][a] + half * k1_.dvel[d][a];
     p.density[a] = rhoh_[a] + half * k1_.drho[a];
     for (int c = 0; c < 6; ++c) p.stress[c][a] = Sh_[c][a] + half * k1_.dS[c][a];
+    step_ledger_.pressure_work[a] += half * k1_.power_pressure[a];
+    step_ledger_.shear_work[a] += half * k1_.power_shear[a];
+    if (k1_.stress_scale[a] < 1.0) step_ledger_.shear_limited[a] = 1.0;
   }
-  r.yielded = solver_->commit(p);
+  viscous_power += serial_sum(k1_.power_viscous);
+  art_power += serial_sum(k1_.power_art_stress);
+  r.yielded = solver_->commit(p, &step_ledger_);
+  book_step(half * viscous_power, half * art_power);
   carried_ = true;
   r.seconds_update += seconds_since(t0);
   return r;
@@ -216,6 +258,7 @@ StepResult Integrator::step_heun(Particles& p, double dt_limit) {
   for (int d = 0; d < 3; ++d) x0_[d] = p.pos[d], v0_[d] = p.vel[d];
   rho0_ = p.density;
   for (int c = 0; c < 6; ++c) S0_[c] = p.stress[c];
+  solver_->begin_ledger(p, step_ledger_);
   // Predictor: y1 = y0 + dt k1.
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
@@ -246,8 +289,13 @@ StepResult Integrator::step_heun(Particles& p, double dt_limit) {
     }
     p.density[a] = rho0_[a] + half * (k1_.drho[a] + k2_.drho[a]);
     for (int c = 0; c < 6; ++c) p.stress[c][a] = S0_[c][a] + half * (k1_.dS[c][a] + k2_.dS[c][a]);
+    step_ledger_.pressure_work[a] = half * (k1_.power_pressure[a] + k2_.power_pressure[a]);
+    step_ledger_.shear_work[a] = half * (k1_.power_shear[a] + k2_.power_shear[a]);
+    step_ledger_.shear_limited[a] = k1_.stress_scale[a] < 1.0 || k2_.stress_scale[a] < 1.0;
   }
-  r.yielded = solver_->commit(p);
+  r.yielded = solver_->commit(p, &step_ledger_);
+  book_step(half * (serial_sum(k1_.power_viscous) + serial_sum(k2_.power_viscous)),
+            half * (serial_sum(k1_.power_art_stress) + serial_sum(k2_.power_art_stress)));
   r.seconds_update += seconds_since(t0);
   return r;
 }

@@ -48,6 +48,24 @@ struct StepResult {
   double seconds_search = 0, seconds_rates = 0, seconds_update = 0;
 };
 
+// The energy ledger's running totals since t = 0 [J] (docs/collide.md, "The
+// energy ledger"): the work of the artificial viscosity and of the three
+// plastic mechanisms, each step's share integrated by the scheme's own
+// quadrature of its rates (the trapezoidal rule over the step's evaluations).
+// work_modulus is the stored shear energy that the state-dependent shear
+// modulus and the particle's volume take at fixed S (sph_material.hpp): the
+// hypoelastic law dS/dt = 2 mu D' + ... with mu = K(phi)/2 conserves no
+// energy of its own, and this term says by how much (0 for constant mu and
+// volume).
+struct EnergyLedger {
+  double work_viscosity = 0;
+  double work_compaction = 0, work_tension = 0, work_shear = 0;
+  double work_modulus = 0;
+  double work_art_stress = 0;  // of the artificial stress (Gray et al. 2001), where a scene has it
+  double plastic() const { return work_compaction + work_tension + work_shear; }
+  double total() const { return work_viscosity + plastic() + work_modulus + work_art_stress; }
+};
+
 // One array of the rates the leapfrog carries between steps.
 template <class V>
 struct CarriedArray {
@@ -66,6 +84,9 @@ class Integrator {
   // One step of at most `dt_limit`; throws StepCollapse.
   StepResult step(Particles& p, double dt_limit);
   const Solver& solver() const { return *solver_; }
+  // The energy ledger's totals; a resumed run sets them from its checkpoint.
+  const EnergyLedger& ledger() const { return ledger_; }
+  void set_ledger(const EnergyLedger& l) { ledger_ = l; }
 
   // The rates the leapfrog carries from one step into the next, by name, in
   // the particles' current order; empty for Heun and before the first step.
@@ -85,6 +106,9 @@ class Integrator {
   // `sort`) and evaluates the rates.
   void stage(Particles& p, Rates& k, bool sort, StepResult& r);
   void permute_half_step(const std::vector<std::uint32_t>& order);
+  // Books the step's viscous work and the commit's plastic dissipation.
+  void book_step(double viscous_work, double art_stress_work);
+  bool art_stress() const { return solver_->params().art_eps > 0; }
   std::unique_ptr<Solver> solver_;
   IntegratorParams ip_;
   CellGrid grid_;
@@ -98,6 +122,8 @@ class Integrator {
   std::vector<double> rhoh_;
   std::array<std::vector<double>, 6> Sh_;
   bool carried_ = false;
+  StepLedger step_ledger_;
+  EnergyLedger ledger_;
   std::vector<double> scratch_;
 };
 

@@ -5,7 +5,8 @@
 // term by term):
 //   (grad v)_a = -sum_b V_b v_ab (x) grad W_ab,   V_b = m_b / rho_b
 //   dv_a/dt   =  sum_b m_b (sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I) . grad W_ab
-//   mu_max    =  max_b (-mu_ab), the viscous signal of the Courant limit.
+//   mu_max    =  max_b (-mu_ab), the viscous signal of the Courant limit,
+//   sum_b m_b Pi_ab v_ab . grad W_ab, the energy ledger's viscous power / m_a.
 //
 // Why by hand: the compiler's loop fetches each of sixteen values of each
 // neighbour with a scalar load and an insert, more than half of its
@@ -43,6 +44,7 @@ struct PairSums {
   double G[9];       // raw velocity gradient, G[3 i + j] = dv_i/dx_j [1/s]
   double acc[3];     // [m/s^2]
   double mu_max;     // [m/s]
+  double visc_power; // sum_b m_b Pi_ab v_ab . grad W_ab [W/kg]
 };
 
 namespace avx512 {
@@ -112,7 +114,7 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* id
   const __m512d neg_alpha = _mm512_set1_pd(-k.alpha), beta = _mm512_set1_pd(k.beta);
   const __m512d one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5), zero = _mm512_setzero_pd();
   __m512d G0 = zero, G1 = zero, G2 = zero, G3 = zero, G4 = zero, G5 = zero, G6 = zero, G7 = zero, G8 = zero;
-  __m512d ax = zero, ay = zero, az = zero, mu_max = zero;
+  __m512d ax = zero, ay = zero, az = zero, mu_max = zero, visc = zero;
   for (std::size_t q = 0; q < m8; q += 8) {
     __m512d f[16];
     transpose8(rec, idx + q, 0, f);
@@ -152,6 +154,7 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* id
     const __m512d Tyz = _mm512_add_pd(Pa4, f[kRecP4]);
     const __m512d Tzz = _mm512_sub_pd(_mm512_add_pd(Pa5, f[kRecP5]), Pi);
     const __m512d mb = f[kRecMass];
+    visc = _mm512_fmadd_pd(_mm512_mul_pd(mb, Pi), _mm512_mul_pd(F, vdotx), visc);
     ax = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Txz, gz, _mm512_fmadd_pd(Txy, gy, _mm512_mul_pd(Txx, gx))), ax);
     ay = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Tyz, gz, _mm512_fmadd_pd(Tyy, gy, _mm512_mul_pd(Txy, gx))), ay);
     az = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Tzz, gz, _mm512_fmadd_pd(Tyz, gy, _mm512_mul_pd(Txz, gx))), az);
@@ -160,6 +163,7 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* id
   for (int c = 0; c < 9; ++c) out.G[c] = sum(Gs[c]);
   out.acc[0] = sum(ax), out.acc[1] = sum(ay), out.acc[2] = sum(az);
   out.mu_max = largest(mu_max);
+  out.visc_power = sum(visc);
 }
 
 }  // namespace dustsph

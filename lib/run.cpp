@@ -97,6 +97,12 @@ LogRow Simulation::diagnostics(const StepResult& r) const {
     row.density_min = std::min(row.density_min, p.density[a]);
     row.density_max = std::max(row.density_max, p.density[a]);
   }
+  row.elastic_energy = integrator_.solver().elastic_energy(p);
+  row.work = integrator_.ledger();
+  const double e0 = state_.log.empty() ? row.kinetic_energy + row.elastic_energy
+                                       : state_.log.front().kinetic_energy + state_.log.front().elastic_energy;
+  row.energy_residual = row.kinetic_energy + row.elastic_energy + row.work.total() - e0;
+  row.energy_error = e0 > 0 ? row.energy_residual / e0 : 0.0;
   return row;
 }
 
@@ -130,7 +136,10 @@ bool Simulation::census_settled() {
          pf_.time >= rp_.settle_after * (1 - 1e-12);
 }
 
-void Simulation::checkpoint() { write_(checkpoint_path(output_), pf_, state_); }
+void Simulation::checkpoint() {
+  state_.ledger = integrator_.ledger();
+  write_(checkpoint_path(output_), pf_, state_);
+}
 
 RunState Simulation::run() {
   g_signal = 0;
@@ -151,6 +160,7 @@ RunState Simulation::run() {
   if (state_.log.empty()) state_.log.push_back(diagnostics(StepResult{}));
 
   auto keep_last_good = [&](const std::string& what) {
+    state_.ledger = integrator_.ledger();
     ParticleFile good = pf_;
     good.particles = last_good;
     good.time = t_last_good;
@@ -209,6 +219,7 @@ RunState Simulation::run() {
     }
     if (pf_.step % rp_.log_interval == 0) state_.log.push_back(diagnostics(r));
     if (to_snapshot && pf_.time == target) {
+      state_.ledger = integrator_.ledger();
       write_(snapshot_path(output_, state_.next_snapshot), pf_, state_);
       ++state_.next_snapshot;
     }
@@ -228,6 +239,7 @@ RunState Simulation::run() {
   }
   if (state_.stop_reason.empty()) state_.stop_reason = "reached run.t_end";
   if (state_.log.back().step != pf_.step) state_.log.push_back(diagnostics(r));
+  state_.ledger = integrator_.ledger();
   state_.wall_seconds = omp_get_wtime() - wall0;
   progress.finish(pf_.time, pf_.step);
   return state_;
@@ -238,11 +250,14 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   const std::size_t n = s.log.size();
   std::vector<std::int64_t> step(n), yielded(n);
   std::vector<double> time(n), dt(n), ke(n), mom(3 * n), rmin(n), rmax(n);
+  std::vector<double> el(n), wv(n), wc(n), wt(n), ws(n), wm(n), wa(n), res(n), err(n);
   for (std::size_t i = 0; i < n; ++i) {
     const LogRow& r = s.log[i];
     step[i] = r.step, yielded[i] = r.yielded, time[i] = r.time, dt[i] = r.dt, ke[i] = r.kinetic_energy;
     for (int d = 0; d < 3; ++d) mom[3 * i + d] = r.momentum[d];
     rmin[i] = r.density_min, rmax[i] = r.density_max;
+    el[i] = r.elastic_energy, wv[i] = r.work.work_viscosity, wc[i] = r.work.work_compaction;
+    wt[i] = r.work.work_tension, ws[i] = r.work.work_shear, wm[i] = r.work.work_modulus, wa[i] = r.work.work_art_stress, res[i] = r.energy_residual, err[i] = r.energy_error;
   }
   h5::write(g, "step", step, "1");
   h5::write(g, "time", time, "s");
@@ -252,6 +267,15 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   h5::write(g, "density_min", rmin, "kg/m^3");
   h5::write(g, "density_max", rmax, "kg/m^3");
   h5::write(g, "n_yielded", yielded, "1");
+  h5::write(g, "elastic_energy", el, "J");
+  h5::write(g, "work_viscosity", wv, "J");
+  h5::write(g, "work_plastic_compaction", wc, "J");
+  h5::write(g, "work_plastic_tension", wt, "J");
+  h5::write(g, "work_plastic_shear", ws, "J");
+  h5::write(g, "work_shear_modulus", wm, "J");
+  h5::write(g, "work_artificial_stress", wa, "J");
+  h5::write(g, "energy_residual", res, "J");
+  h5::write(g, "energy_error", err, "1");
 
   h5::Handle c = h5::create_group(file, "census");
   const std::size_t m = s.census.size();
@@ -280,6 +304,12 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   h5::set_attr(run, "seconds_rates", s.seconds_rates);
   h5::set_attr(run, "seconds_update", s.seconds_update);
   h5::set_attr(run, "interactions", s.interactions);
+  h5::set_attr(run, "work_viscosity", s.ledger.work_viscosity);
+  h5::set_attr(run, "work_plastic_compaction", s.ledger.work_compaction);
+  h5::set_attr(run, "work_plastic_tension", s.ledger.work_tension);
+  h5::set_attr(run, "work_plastic_shear", s.ledger.work_shear);
+  h5::set_attr(run, "work_shear_modulus", s.ledger.work_modulus);
+  h5::set_attr(run, "work_artificial_stress", s.ledger.work_art_stress);
 }
 
 RunState read_run_state(const std::string& path) {
@@ -295,11 +325,23 @@ RunState read_run_state(const std::string& path) {
   h5::read(f, "/log/momentum", mom, path);
   h5::read(f, "/log/density_min", rmin, path);
   h5::read(f, "/log/density_max", rmax, path);
+  std::vector<double> el, wv, wc, wt, ws, wm, wa, res, err;
+  h5::read(f, "/log/elastic_energy", el, path);
+  h5::read(f, "/log/work_viscosity", wv, path);
+  h5::read(f, "/log/work_plastic_compaction", wc, path);
+  h5::read(f, "/log/work_plastic_tension", wt, path);
+  h5::read(f, "/log/work_plastic_shear", ws, path);
+  h5::read(f, "/log/work_shear_modulus", wm, path);
+  h5::read(f, "/log/work_artificial_stress", wa, path);
+  h5::read(f, "/log/energy_residual", res, path);
+  h5::read(f, "/log/energy_error", err, path);
   for (std::size_t i = 0; i < step.size(); ++i) {
     LogRow r;
     r.step = step[i], r.yielded = yielded[i], r.time = time[i], r.dt = dt[i], r.kinetic_energy = ke[i];
     for (int d = 0; d < 3; ++d) r.momentum[d] = mom[3 * i + d];
     r.density_min = rmin[i], r.density_max = rmax[i];
+    r.elastic_energy = el[i], r.work = {wv[i], wc[i], wt[i], ws[i], wm[i], wa[i]};
+    r.energy_residual = res[i], r.energy_error = err[i];
     s.log.push_back(r);
   }
   std::vector<double> ct, ml;
@@ -321,6 +363,12 @@ RunState read_run_state(const std::string& path) {
   s.seconds_rates = h5::get_attr_double(run, "seconds_rates", path);
   s.seconds_update = h5::get_attr_double(run, "seconds_update", path);
   s.interactions = h5::get_attr_double(run, "interactions", path);
+  s.ledger.work_viscosity = h5::get_attr_double(run, "work_viscosity", path);
+  s.ledger.work_compaction = h5::get_attr_double(run, "work_plastic_compaction", path);
+  s.ledger.work_tension = h5::get_attr_double(run, "work_plastic_tension", path);
+  s.ledger.work_shear = h5::get_attr_double(run, "work_plastic_shear", path);
+  s.ledger.work_modulus = h5::get_attr_double(run, "work_shear_modulus", path);
+  s.ledger.work_art_stress = h5::get_attr_double(run, "work_artificial_stress", path);
   return s;
 }
 

@@ -37,6 +37,14 @@ struct LogRow {
   double momentum[3] = {0, 0, 0};
   double density_min = 0, density_max = 0;
   std::int64_t yielded = 0;
+  // The energy ledger (docs/collide.md): the elastic energy of the state, the
+  // works since t = 0, and what they leave unaccounted,
+  //   residual = E_kin + E_el + W_visc + W_compaction + W_tension + W_shear
+  //              + W_modulus - (E_kin + E_el)(t = 0)   [J],
+  // and as a fraction of the initial (E_kin + E_el) (0 when that is 0).
+  double elastic_energy = 0;
+  EnergyLedger work;
+  double energy_residual = 0, energy_error = 0;
 };
 
 // One fragment census (fof with the linking length on the current state).
@@ -54,6 +62,7 @@ struct RunState {
   double next_census = 0, settled_since = -1;
   double wall_seconds = 0, seconds_search = 0, seconds_rates = 0, seconds_update = 0;
   double interactions = 0;
+  EnergyLedger ledger;  // the integrator's totals at this state
   std::string stop_reason;
 };
 

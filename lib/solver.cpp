@@ -16,19 +16,66 @@ class SolverImpl final : public Solver {
   void rates(const Particles& p, const CellGrid& grid, Rates& out) override {
     evaluate_rates<Law, Viscosity, ArtificialStress, Xsph, Correct, MassContinuity, Switch>(p, grid, kReach, law_, params_, scratch_, out);
   }
-  std::size_t commit(Particles& p) const override {
+  std::size_t commit(Particles& p, StepLedger* ledger) const override {
     std::size_t yielded = 0;
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) reduction(+ : yielded)
     for (std::size_t a = 0; a < n; ++a) {
       double S[6];
       for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
-      if (law_.commit(p.density[a], p.phi0[a], S)) {
+      CommitOutcome o;
+      const double rho = p.density[a], m = p.mass[a];
+      const double shear_square = ledger ? stress_square(S) : 0.0;
+      if (law_.commit(rho, p.phi0[a], S, &o)) {
         ++yielded;
         for (int c = 0; c < 6; ++c) p.stress[c][a] = S[c];
       }
+      if (!ledger) continue;
+      // The bulk: the pressure's work over the step less the change of the
+      // stored bulk energy is what the step's compaction or tension took,
+      // booked to the branch whose reset ended it; on the elastic line it is
+      // the time integration's error, left to the ledger's balance. The
+      // shear alike: the change of the compliance g at fixed S
+      // (sph_material.hpp), W_g = -(g_end - g_start) (S:S_start + S:S_end)/2
+      // with S_end before the limiter, is booked for every particle; the
+      // deviatoric stress's work less the change of E_s and less W_g is what
+      // the von Mises limiter took, booked where it acted in the step (in the
+      // rates or at this commit). (Not (1 - f^2) E_s of the limited trial
+      // state: the rates already saw the limited S, so the trial's excess
+      // over the yield surface was never paid for by the kinetic energy.)
+      const double dissipated = ledger->pressure_work[a] - (law_.bulk_energy(m, rho, p.phi0[a]) - ledger->bulk_before[a]);
+      ledger->compaction[a] = o.regime == Regime::Compaction ? dissipated : 0.0;
+      ledger->tension[a] = o.regime == Regime::Tension ? dissipated : 0.0;
+      const double g = law_.shear_compliance(m, rho), g0 = ledger->compliance_before[a];
+      const double modulus = -(g - g0) * 0.5 * (shear_square + ledger->shear_square_before[a]);
+      ledger->modulus[a] = modulus;
+      const bool limited = o.shear_factor < 1.0 || ledger->shear_limited[a] > 0;
+      const double shear_change = stress_square(S) * g - ledger->shear_square_before[a] * g0;
+      ledger->shear[a] = limited ? ledger->shear_work[a] - shear_change - modulus : 0.0;
     }
     return yielded;
+  }
+  void begin_ledger(const Particles& p, StepLedger& ledger) const override {
+    const std::size_t n = p.size();
+    ledger.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      double S[6];
+      for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
+      ledger.bulk_before[a] = law_.bulk_energy(p.mass[a], p.density[a], p.phi0[a]);
+      ledger.shear_square_before[a] = stress_square(S);
+      ledger.compliance_before[a] = law_.shear_compliance(p.mass[a], p.density[a]);
+    }
+  }
+  double elastic_energy(const Particles& p) const override {
+    double e = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      double S[6];
+      for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
+      e += law_.bulk_energy(p.mass[a], p.density[a], p.phi0[a]) +
+           stress_square(S) * law_.shear_compliance(p.mass[a], p.density[a]);
+    }
+    return e;
   }
   bool xsph() const override { return Xsph; }
   std::string describe() const override {

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cell_grid.hpp"
 #include "sph_rates.hpp"
@@ -12,14 +13,41 @@ namespace dustsph {
 
 class Scene;
 
+// The per-particle energy ledger of one step (docs/collide.md, "The energy
+// ledger"): filled by the integrator (the bulk elastic energy at the start of
+// the step and the pressure's work over it, both [J]) and by the commit (what
+// the step's plastic flow dissipated on each branch, [J]).
+// With the shear energy E_s = S:S g (sph_material.hpp), the start of the step
+// also keeps S:S and g, so that the commit can book the change of g at fixed
+// S, by the trapezoidal rule in S:S.
+struct StepLedger {
+  std::vector<double> bulk_before, shear_square_before, compliance_before;  // at the start
+  // Over the step: the pressure's and the deviatoric stress's work [J], and
+  // 1 where the rates saw S limited (Rates::stress_scale < 1), else 0.
+  std::vector<double> pressure_work, shear_work, shear_limited;
+  std::vector<double> compaction, tension, shear, modulus;  // out
+  void resize(std::size_t n) {
+    for (auto* v : {&bulk_before, &shear_square_before, &compliance_before, &pressure_work, &shear_work,
+                    &shear_limited, &compaction, &tension, &shear, &modulus})
+      v->resize(n);
+  }
+};
+
 class Solver {
  public:
   virtual ~Solver() = default;
   // The rates at the current state; `grid` bins the current positions.
   virtual void rates(const Particles& p, const CellGrid& grid, Rates& out) = 0;
   // End-of-step plastic update (MODEL.md Sects. 2-3, choice); returns the
-  // number of particles that yielded.
-  virtual std::size_t commit(Particles& p) const = 0;
+  // number of particles that yielded. With `ledger`, also what each
+  // particle's plastic flow dissipated in the step.
+  virtual std::size_t commit(Particles& p, StepLedger* ledger = nullptr) const = 0;
+  // The start of a step's ledger: each particle's bulk elastic energy [J],
+  // S:S [Pa^2] and shear compliance g [J/Pa^2] (sph_material.hpp).
+  virtual void begin_ledger(const Particles& p, StepLedger& ledger) const = 0;
+  // The elastic energy of all particles, bulk and shear [J]; a serial sum,
+  // the same bits for any number of threads.
+  virtual double elastic_energy(const Particles& p) const = 0;
   virtual bool xsph() const = 0;
   virtual std::string describe() const = 0;  // which physics runs
   double smoothing_length() const { return params_.h; }

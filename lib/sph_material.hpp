@@ -9,6 +9,35 @@
 
 namespace dustsph {
 
+// What the end-of-step commit did to one particle, for the energy ledger:
+// the branch of Eq. 9 its phi0 reset took (Elastic: none) and the von Mises
+// factor applied to S (1: none).
+struct CommitOutcome {
+  Regime regime = Regime::Elastic;
+  double shear_factor = 1.0;
+};
+
+// The elastic energies of one particle [J] (docs/collide.md, "The energy
+// ledger"), for the volume V = m/rho:
+//   bulk   E_b = -int_V0^V p dV' along the elastic line p = K0' (rho/rho0 - 1)
+//          of the reference density rho0 and the fixed modulus K0':
+//          E_b = (m K0' / rho0) (ln(1 + e) - e/(1 + e)),  e = rho/rho0 - 1,
+//          V0 K0' e^2 / 2 for small e;
+//   shear  E_s = V S:S / (4 mu) = S:S g, g = V / (4 mu), the strain energy
+//          of the deviatoric stress of an isotropic linear elastic solid
+//          (g = 0 without shear stiffness, where S stays 0). With a modulus
+//          that follows the state (mu = K(phi)/2) E_s is not conserved by
+//          the Jaumann rate even without yielding: the ledger books the
+//          change of g at fixed S apart (integrator.hpp, EnergyLedger).
+inline double elastic_line_energy(double mass, double modulus, double rho, double rho0) {
+  const double e = rho / rho0 - 1.0;
+  return mass * modulus / rho0 * (std::log1p(e) - e / (1.0 + e));
+}
+// S:S for S in file order (xx xy xz yy yz zz).
+inline double stress_square(const double* S) {
+  return S[0] * S[0] + S[3] * S[3] + S[5] * S[5] + 2.0 * (S[1] * S[1] + S[2] * S[2] + S[4] * S[4]);
+}
+
 // Per-particle constitutive values for one stage.
 struct ConstitutiveState {
   double pressure;       // p [Pa]
@@ -59,8 +88,8 @@ struct PorousLaw {
   }
   // End of step: phi0 reset (Sect. 2) and the von Mises limiter (Sect. 3),
   // S <- f S, f = min(Y^2 / (3 J2), 1) or its square root. Returns true when
-  // the particle yielded.
-  bool commit(double rho, double& phi0, double* S) const {
+  // the particle yielded; `out`, if given, says how.
+  bool commit(double rho, double& phi0, double* S, CommitOutcome* out = nullptr) const {
     if (!plastic) return false;
     double phi = rho / rho_s;
     const PorousMaterial::Strengths limits = material.strengths(phi);
@@ -69,7 +98,18 @@ struct PorousLaw {
     const double f = yield_factor(PorousMaterial::shear_strength(limits), S);
     if (f < 1.0)
       for (int c = 0; c < 6; ++c) S[c] *= f;
+    if (out) out->regime = regime, out->shear_factor = f;
     return f < 1.0 || regime != Regime::Elastic;
+  }
+  // The elastic energies (above) of a particle of mass m [kg]: the bulk one
+  // on the elastic line of Eq. 9 through phi0, with K(phi0) (MODEL.md
+  // Sect. 2), the shear one with mu = K(phi)/2 of the current phi (Sect. 1).
+  double bulk_energy(double m, double rho, double phi0) const {
+    return elastic_line_energy(m, material.bulk_modulus(phi0), rho, phi0 * rho_s);
+  }
+  double shear_compliance(double m, double rho) const {
+    const double mu = material.shear_modulus(rho / rho_s);
+    return mu > 0 ? m / (4.0 * rho * mu) : 0.0;
   }
   // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
   // surface), given Y = sqrt(Sigma(phi) |T(phi)|) of the current phi
@@ -91,8 +131,12 @@ struct ElasticLaw {
     return {bulk_modulus * (rho / (phi0 * rho_s) - 1.0), shear_modulus, std::sqrt(bulk_modulus / rho),
             std::sqrt((bulk_modulus + 4.0 / 3.0 * shear_modulus) / rho), std::numeric_limits<double>::infinity()};
   }
-  bool commit(double, double&, double*) const { return false; }
+  bool commit(double, double&, double*, CommitOutcome* = nullptr) const { return false; }
   double yield_factor(double, const double*) const { return 1.0; }
+  double bulk_energy(double m, double rho, double phi0) const {
+    return elastic_line_energy(m, bulk_modulus, rho, phi0 * rho_s);
+  }
+  double shear_compliance(double m, double rho) const { return shear_modulus > 0 ? m / (4.0 * rho * shear_modulus) : 0.0; }
 };
 
 }  // namespace dustsph

@@ -82,6 +82,19 @@ struct Rates {
   // velocity gradient, the factor of the next evaluation. The integrator
   // permutes it with the particles and carries it through a checkpoint.
   std::vector<double> av_switch;
+  // The energy ledger's powers of each particle [W] (docs/collide.md):
+  // the pressure's work on its volume, p (m/rho^2) d rho/dt, and its half of
+  // the artificial viscosity's dissipation,
+  //   (m_a/2) sum_b m_b Pi_ab v_ab . grad W_ab  (>= 0),
+  // the rate at which the viscosity's share of the momentum equation takes
+  // kinetic energy out (its pairwise sum is exactly that share); the
+  // deviatoric stress's work on its volume, V (f S) : D' with the S the
+  // momentum equation sees (f the von Mises factor, stress_scale below) and
+  // the strain rate of the Jaumann rate; and that f itself [1].
+  // With artificial stress, its half of that term's work,
+  //   -(m_a/2) sum_b m_b f_ab^n (R_a + R_b) : (v_ab (x) grad W_ab),
+  // the rate at which it takes kinetic energy out (empty without it).
+  std::vector<double> power_pressure, power_viscous, power_shear, stress_scale, power_art_stress;
   std::size_t interactions = 0;             // pairs evaluated (a, b), b != a (not the zero pair (a, a))
   void resize(std::size_t n, bool xsph) {
     for (auto& c : dvel) c.resize(n);
@@ -89,6 +102,14 @@ struct Rates {
     drho.resize(n);
     for (auto& c : dS) c.resize(n);
     signal.resize(n);
+    power_pressure.resize(n);
+    power_viscous.resize(n);
+    power_shear.resize(n);
+    stress_scale.resize(n);
+  }
+  void resize_art_stress(std::size_t n) { power_art_stress.resize(n); }
+  void clear_art_stress() {
+    power_art_stress.clear();
   }
 };
 
@@ -97,6 +118,7 @@ struct StageScratch {
   std::array<std::vector<double>, 6> P;  // sigma / rho^2
   std::array<std::vector<double>, 6> R;  // artificial stress / rho^2
   std::vector<double> vol, bulk_speed, shear_modulus, long_speed;
+  std::vector<double> pressure;      // p [Pa], for the ledger's pressure power
   std::vector<double> stress_scale;  // the von Mises factor the rates apply to S (1: none)
   std::vector<double> av_switch;  // Balsara factor f_a (Switch only)
   NeighbourRecords records;       // the vector pair loop's view of each particle
@@ -292,6 +314,13 @@ inline void jaumann_rate(const double* G, double two_mu, double f, const double*
   dS[YZ] = two_mu * Dyz + Wyz * (Szz - Syy) - Wxy * Sxz - Wxz * Sxy;
 }
 
+// S : D' [W/m^3] for the velocity gradient G (as jaumann_rate) and S.
+inline double deviatoric_power(const double* G, const double* S) {
+  const double tr3 = (G[0] + G[4] + G[8]) / 3.0;
+  return S[XX] * (G[0] - tr3) + S[YY] * (G[4] - tr3) + S[ZZ] * (G[8] - tr3) +
+         S[XY] * (G[1] + G[3]) + S[XZ] * (G[2] + G[6]) + S[YZ] * (G[5] + G[7]);
+}
+
 // Balsara's (1995) factor f = |div v| / (|div v| + |curl v| + 1e-4 c/h)
 // (MODEL.md Sect. 4, Switch above), from div v [1/s], curl v [1/s], the
 // sound speed c [m/s] and h [m]; the 1e-4 c/h keeps it finite at rest.
@@ -348,6 +377,7 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
   if (ArtificialStress)
     for (auto& c : s.R) c.resize(n);
   s.vol.resize(n), s.bulk_speed.resize(n), s.shear_modulus.resize(n), s.long_speed.resize(n);
+  s.pressure.resize(n);
   s.stress_scale.resize(n);
 
 #pragma omp parallel for schedule(static)
@@ -370,6 +400,7 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
     s.P[XZ][a] = S[XZ] * inv_rho2;
     s.P[YZ][a] = S[YZ] * inv_rho2;
     s.vol[a] = p.mass[a] / rho;
+    s.pressure[a] = st.pressure;
     s.bulk_speed[a] = st.bulk_speed;
     s.long_speed[a] = st.long_speed;
     s.shear_modulus[a] = st.shear_modulus;
@@ -425,6 +456,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   const std::size_t n = p.size();
   stage_values<Law, ArtificialStress>(p, law, sp, s);
   out.resize(n, Xsph);
+  if (ArtificialStress) out.resize_art_stress(n);
+  else out.clear_art_stress();
 
   // The factors this evaluation applies: the previous evaluation's (lagged
   // switch), or the pass's on the current velocities.
@@ -468,6 +501,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double ax = 0, ay = 0, az = 0, mu_max = 0, wx = 0, wy = 0, wz = 0;
     double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;  // M_a (symmetric: xx xy xz yy yz zz)
     double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
+    double visc_power = 0;                                 // sum_b m_b Pi_ab v_ab . grad W_ab
+    double art_power = 0;  // sum_b m_b f^n (R_a + R_b) : (v_ab (x) grad W_ab)
 #if defined(__AVX512F__)
     if (kVector && vector) {
       const std::size_t m8 = (m + 7) / 8 * 8;
@@ -477,6 +512,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       G0 = sums.G[0], G1 = sums.G[1], G2 = sums.G[2], G3 = sums.G[3], G4 = sums.G[4], G5 = sums.G[5];
       G6 = sums.G[6], G7 = sums.G[7], G8 = sums.G[8];
       ax = sums.acc[0], ay = sums.acc[1], az = sums.acc[2], mu_max = sums.mu_max;
+      visc_power = sums.visc_power;
     } else
 #endif
     {
@@ -491,7 +527,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       const double* __restrict P4 = s.P[4].data();
       const double* __restrict P5 = s.P[5].data();
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
-                              div_mass) reduction(max : mu_max)
+                              div_mass, visc_power, art_power) reduction(max : mu_max)
       for (std::size_t q = 0; q < m; ++q) {
         const std::int64_t b = bidx[q];
         const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
@@ -519,6 +555,11 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
           Txz += fn * (Ra[XZ] + s.R[XZ][b]), Tyy += fn * (Ra[YY] + s.R[YY][b]);
           Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
+          const double Qxx = Ra[XX] + s.R[XX][b], Qxy = Ra[XY] + s.R[XY][b], Qxz = Ra[XZ] + s.R[XZ][b];
+          const double Qyy = Ra[YY] + s.R[YY][b], Qyz = Ra[YZ] + s.R[YZ][b], Qzz = Ra[ZZ] + s.R[ZZ][b];
+          art_power += mass[b] * fn *
+                       (Qxx * ux * gx + Qyy * uy * gy + Qzz * uz * gz + Qxy * (ux * gy + uy * gx) +
+                        Qxz * (ux * gz + uz * gx) + Qyz * (uy * gz + uz * gy));
         }
         if (Viscosity) {
           // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
@@ -531,6 +572,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
           Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
           mu_max = std::max(mu_max, -mu);
+          visc_power += mass[b] * Pi * F * vdotx;  // v_ab . grad W_ab = F v_ab . x_ab
         }
         const double mb = mass[b];
         ax += mb * (Txx * gx + Txy * gy + Txz * gz);
@@ -551,9 +593,14 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,
               out.dpos[2][a] = vza + sp.xsph * wz;
     out.drho[a] = MassContinuity ? div_mass : -rho_a * (G[0] + G[4] + G[8]);
+    out.power_pressure[a] = s.pressure[a] * s.vol[a] / rho_a * out.drho[a];
+    out.power_viscous[a] = 0.5 * p.mass[a] * visc_power;
+    if (ArtificialStress) out.power_art_stress[a] = -0.5 * p.mass[a] * art_power;
     double Sa[6], dSa[6];
     for (int c = 0; c < 6; ++c) Sa[c] = p.stress[c][a];
     jaumann_rate(G, 2.0 * s.shear_modulus[a], s.stress_scale[a], Sa, dSa);
+    out.power_shear[a] = s.vol[a] * s.stress_scale[a] * deviatoric_power(G, Sa);
+    out.stress_scale[a] = s.stress_scale[a];
     for (int c = 0; c < 6; ++c) out.dS[c][a] = dSa[c];
     // Signal speed for the Courant limit (Monaghan 1992 form).
     out.signal[a] = s.long_speed[a] + (Viscosity ? 0.6 * (sp.alpha * ca + sp.beta * mu_max) : 0.0);

@@ -1,0 +1,73 @@
+#!/usr/bin/env bats
+# collide's energy ledger (docs/collide.md, "The energy ledger"): an elastic
+# collision books no plastic work and closes its balance, a piston's
+# compaction books the work integral of Sigma(phi) dV, and a resumed run
+# carries the same ledger bit for bit.
+load common
+bats_require_minimum_version 1.5.0
+
+PY=/usr/bin/python3
+
+@test "ledger: an elastic collision books no plastic work and closes to 1e-3 at every log row" {
+  # The small scene's spheres, linear elastic (K = 1 MPa, mu = 0.5 MPa, so
+  # c_L = 50 m/s), at 2 m/s: contact, compression and rebound by 10 ms.
+  mkgrid --quiet --config "$SCENES/small.toml" --set material.model=\"elastic\" --set material.bulk_modulus=1e6 \
+    --set material.shear_modulus=5e5 --set projectile.velocity=2 -o in.h5
+  run collide in.h5 -o out.h5 --quiet --set run.t_end=0.01
+  assert_success
+  run $PY - <<'PY'
+import h5py, numpy as np
+L = h5py.File("out.h5")["log"]
+for k, u in [("kinetic_energy", "J"), ("elastic_energy", "J"), ("work_viscosity", "J"),
+             ("work_plastic_compaction", "J"), ("work_plastic_tension", "J"), ("work_plastic_shear", "J"),
+             ("work_shear_modulus", "J"), ("work_artificial_stress", "J"), ("energy_residual", "J"),
+             ("energy_error", "1")]:
+    assert L[k].attrs["units"] == u, k
+for k in ("work_plastic_compaction", "work_plastic_tension", "work_plastic_shear"):
+    assert (L[k][:] == 0).all(), k
+ek, el = L["kinetic_energy"][:], L["elastic_energy"][:]
+assert el.max() > 0.1 * ek[0], "the bodies must have been compressed"
+assert L["work_viscosity"][-1] > 0.05 * ek[0], "the viscosity must have worked"
+err = L["energy_error"][:]
+assert np.abs(err).max() <= 1e-3, np.abs(err).max()
+total = ek + el + L["work_viscosity"][:] + L["work_shear_modulus"][:] + L["work_artificial_stress"][:]
+assert np.allclose(total - (ek[0] + el[0]), L["energy_residual"][:], rtol=0, atol=1e-12 * ek[0])
+print(f"max |energy_error| {np.abs(err).max():.2e}")
+PY
+  assert_success
+}
+
+@test "ledger: the piston's compaction books the work integral of Sigma(phi) dV to 1 %" {
+  # The compaction scene of the validation (pistons into a dust block) on a
+  # lattice twice as coarse: 17 mm of piston travel compacts the block
+  # along Eq. 9's Sigma branch.
+  mkgrid --quiet --config "$ROOT/pipelines/validation/compaction.toml" --set lattice.spacing=5.2e-3 \
+    --set sph.smoothing_length=19.5e-3 -o in.h5
+  run collide in.h5 -o out.h5 --quiet --set run.snapshots=[]
+  assert_success
+  run $PY "$BATS_TEST_DIRNAME/helpers/compaction_work.py" in.h5 out.h5 0 1
+  assert_success
+  echo "$output"
+  $PY -c "import sys; n, r = int(sys.argv[1]), float(sys.argv[2]); assert n > 500 and abs(r) <= 0.01, (n, r)" \
+    "$(echo "$output" | awk '{print $2}')" "$(echo "$output" | awk '{print $8}')"
+}
+
+@test "ledger: a resumed dust collision carries the same ledger bit for bit" {
+  mkgrid --quiet --config "$SCENES/small.toml" --set target.radius=0.03 --set projectile.radius=0.02 \
+    --set projectile.velocity=12.5 -o in.h5
+  run collide in.h5 -o whole.h5 --quiet --set run.t_end=0.006
+  assert_success
+  run collide in.h5 -o part.h5 --quiet --set run.t_end=0.006 --set run.max_steps=25
+  [ -f part.checkpoint.h5 ] || fail "no checkpoint after run.max_steps: $output"
+  run collide in.h5 -o part.h5 --quiet --set run.t_end=0.006 --set run.max_steps=0 --resume
+  assert_success
+  run $PY - <<'PY'
+import h5py, numpy as np
+a, b = h5py.File("whole.h5")["log"], h5py.File("part.h5")["log"]
+for k in ("elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
+          "work_plastic_shear", "work_shear_modulus", "energy_residual"):
+    assert np.array_equal(a[k][-1:], b[k][-1:]), k
+assert a["work_plastic_compaction"][-1] > 0 and a["work_plastic_shear"][-1] > 0 and a["work_viscosity"][-1] > 0
+PY
+  assert_success
+}
