@@ -204,6 +204,15 @@ ParticleFile read_particle_file(const std::string& path) {
     require_shape(f, "/particles/fragment", n, 1, path);
     h5::read(f, "/particles/fragment", p.fragment, path);
   }
+  for (auto [name, v] : {std::pair{"/particles/compaction_density", &p.yield_density_plus},
+                         std::pair{"/particles/tension_density", &p.yield_density_minus},
+                         std::pair{"/particles/yield_bulk_modulus", &p.yield_modulus}}) {
+    if (!h5::exists(f, name)) continue;
+    require_shape(f, name, n, 1, path);
+    h5::read(f, name, *v, path);
+    require_finite(*v, name, path);
+    require_positive(*v, name, path);
+  }
   for (auto b : p.body)
     if (b < 0) throw Error("dataset /particles/body holds a negative body index", path);
   {
@@ -262,6 +271,9 @@ void write_particle_file(const std::string& path, const ParticleFile& pf, const 
       h5::write(g, "deviatoric_stress", join(p.stress, n).data(), {n, 6}, "Pa");
       h5::write(g, "clump", p.clump, "1");
       if (!p.fragment.empty()) h5::write(g, "fragment", p.fragment, "1");
+      if (!p.yield_density_plus.empty()) h5::write(g, "compaction_density", p.yield_density_plus, "kg/m^3");
+      if (!p.yield_density_minus.empty()) h5::write(g, "tension_density", p.yield_density_minus, "kg/m^3");
+      if (!p.yield_modulus.empty()) h5::write(g, "yield_bulk_modulus", p.yield_modulus, "Pa");
     }
     {
       h5::Handle g = h5::create_group(f, "parameters");

@@ -33,6 +33,9 @@ void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<dou
   for (auto& c : stress) permute_array(c, order, d);
   permute_array(clump, order, l);
   permute_array(fragment, order, l);
+  permute_array(yield_density_plus, order, d);
+  permute_array(yield_density_minus, order, d);
+  permute_array(yield_modulus, order, d);
 }
 
 }  // namespace dustsph

@@ -21,6 +21,12 @@ struct Particles {
   std::array<std::vector<double>, 6> stress;  // deviatoric S [Pa]
   std::vector<std::int64_t> clump;   // seedclumps' clump index, -1: none
   std::vector<std::int64_t> fragment;  // fof's fragment index (empty before fof)
+  // The plastic history that some formulations keep (empty otherwise;
+  // sph_material.hpp, PorousLaw): the densities of the last yield in
+  // compaction and in tension, rho_c+ and rho_c- [kg/m^3] (the memory-gated
+  // pressure), and the bulk modulus at the last yield [Pa] (the stored
+  // modulus of the shear modulus and the sound speed).
+  std::vector<double> yield_density_plus, yield_density_minus, yield_modulus;
 
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);  // fragment is left as it is

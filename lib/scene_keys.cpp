@@ -70,6 +70,12 @@ const std::vector<KeySpec>& Scene::keys() {
        "porous model: apply the plastic limits (Sect. 2 and the von Mises limiter of Sect. 3)"},
       {"material.yield_limiter", KeyType::String, "\"paper\"", "", 0, 0, false, false, "paper|sqrt", "",
        "von Mises limiter S <- f S: paper, f = Y^2/(3 J2) (MODEL.md Sect. 3); sqrt, f = Y/sqrt(3 J2) (radial return)"},
+      {"material.reset_memory", KeyType::String, "\"none\"", "", 0, 0, false, false, "none|gated", "",
+       "phi0 reset: none, whenever the trial leaves [T, Sigma] (MODEL.md Sect. 2); gated, only beyond the "
+       "densities of the last yield rho_c+- (miluphcuda's Sirono pressure), else the pressure is only capped"},
+      {"material.shear_modulus_from", KeyType::String, "\"current\"", "", 0, 0, false, false, "current|yield", "",
+       "K of mu = K/2 and of the sound speed: current, K(phi) now (MODEL.md Sect. 1); yield, K(phi) stored at "
+       "the last yield (miluphcuda's Sirono code)"},
 
       {"clumps.sigma", KeyType::Real, "0.0", "", 0, 1, false, true, "", "1",
        "phi_sigma: width of the Gaussian of clump filling factors (0: homogeneous)"},

@@ -24,9 +24,8 @@ class SolverImpl final : public Solver {
       double S[6];
       for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
       CommitOutcome o;
-      const double rho = p.density[a], m = p.mass[a];
       const double shear_square = ledger ? stress_square(S) : 0.0;
-      if (law_.commit(rho, p.phi0[a], S, &o)) {
+      if (law_.commit_at(p, a, S, &o)) {
         ++yielded;
         for (int c = 0; c < 6; ++c) p.stress[c][a] = S[c];
       }
@@ -43,10 +42,10 @@ class SolverImpl final : public Solver {
       // rates or at this commit). (Not (1 - f^2) E_s of the limited trial
       // state: the rates already saw the limited S, so the trial's excess
       // over the yield surface was never paid for by the kinetic energy.)
-      const double dissipated = ledger->pressure_work[a] - (law_.bulk_energy(m, rho, p.phi0[a]) - ledger->bulk_before[a]);
+      const double dissipated = ledger->pressure_work[a] - (law_.bulk_energy_at(p, a) - ledger->bulk_before[a]);
       ledger->compaction[a] = o.regime == Regime::Compaction ? dissipated : 0.0;
       ledger->tension[a] = o.regime == Regime::Tension ? dissipated : 0.0;
-      const double g = law_.shear_compliance(m, rho), g0 = ledger->compliance_before[a];
+      const double g = law_.shear_compliance_at(p, a), g0 = ledger->compliance_before[a];
       const double modulus = -(g - g0) * 0.5 * (shear_square + ledger->shear_square_before[a]);
       ledger->modulus[a] = modulus;
       const bool limited = o.shear_factor < 1.0 || ledger->shear_limited[a] > 0;
@@ -62,9 +61,9 @@ class SolverImpl final : public Solver {
     for (std::size_t a = 0; a < n; ++a) {
       double S[6];
       for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
-      ledger.bulk_before[a] = law_.bulk_energy(p.mass[a], p.density[a], p.phi0[a]);
+      ledger.bulk_before[a] = law_.bulk_energy_at(p, a);
       ledger.shear_square_before[a] = stress_square(S);
-      ledger.compliance_before[a] = law_.shear_compliance(p.mass[a], p.density[a]);
+      ledger.compliance_before[a] = law_.shear_compliance_at(p, a);
     }
   }
   double elastic_energy(const Particles& p) const override {
@@ -72,11 +71,11 @@ class SolverImpl final : public Solver {
     for (std::size_t a = 0; a < p.size(); ++a) {
       double S[6];
       for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
-      e += law_.bulk_energy(p.mass[a], p.density[a], p.phi0[a]) +
-           stress_square(S) * law_.shear_compliance(p.mass[a], p.density[a]);
+      e += law_.bulk_energy_at(p, a) + stress_square(S) * law_.shear_compliance_at(p, a);
     }
     return e;
   }
+  void prepare(Particles& p) const override { law_.init_history(p); }
   bool xsph() const override { return Xsph; }
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
@@ -153,7 +152,11 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   bool root = scene.string("material.yield_limiter") == "sqrt";
   PorousLaw law{PorousMaterial(pp), pp.rho_s, plastic, root ? YieldLimiter::SquareRoot : YieldLimiter::Paper,
                 scene.string("sph.av_sound_speed") == "tangent" ? ViscositySpeed::Tangent : ViscositySpeed::Bulk};
+  law.memory_gate = scene.string("material.reset_memory") == "gated";
+  law.stored_modulus = scene.string("material.shear_modulus_from") == "yield";
   std::string what = plastic ? (root ? " (plastic, square-root limiter)" : " (plastic)") : " (elastic branch only)";
+  if (law.memory_gate) what += ", memory-gated phi0 reset";
+  if (law.stored_modulus) what += ", shear modulus and sound speed from the K of the last yield";
   if (law.av_speed == ViscositySpeed::Tangent) what += ", viscosity speed of the plastic path";
   return build(law, sp, "porous dust" + what, scene);
 }

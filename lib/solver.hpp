@@ -48,6 +48,9 @@ class Solver {
   // The elastic energy of all particles, bulk and shear [J]; a serial sum,
   // the same bits for any number of threads.
   virtual double elastic_energy(const Particles& p) const = 0;
+  // Gives the particles the plastic history that the law keeps, where the
+  // file has none (Particles::yield_*); a no-op for every other law.
+  virtual void prepare(Particles& p) const = 0;
   virtual bool xsph() const = 0;
   virtual std::string describe() const = 0;  // which physics runs
   double smoothing_length() const { return params_.h; }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "material.hpp"
+#include "particles.hpp"
 
 namespace dustsph {
 
@@ -62,6 +63,16 @@ enum class YieldLimiter { Paper, SquareRoot };
 // the speed at which a compaction or tension wave actually runs.
 enum class ViscositySpeed { Bulk, Tangent };
 
+// Two conventions of miluphcuda's Sirono porosity code (the same group's
+// public code; docs/collide.md, "The group's conventions"), each a switch:
+//   memory_gate     phi0 is reset only beyond the densities of the last yield
+//                   (rho >= rho_c+ in compaction, rho <= rho_c- in tension;
+//                   Particles::yield_density_*), which the reset moves;
+//                   inside them the pressure is only capped at Sigma or T.
+//                   rho_c- is not moved by compaction, as in miluphcuda.
+//   stored_modulus  the shear modulus and the sound speed from the bulk
+//                   modulus stored at the last yield, K(phi) of that moment
+//                   (Particles::yield_modulus), instead of K(phi) now.
 struct PorousLaw {
   static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   PorousMaterial material;
@@ -69,10 +80,32 @@ struct PorousLaw {
   bool plastic;
   YieldLimiter limiter = YieldLimiter::Paper;
   ViscositySpeed av_speed = ViscositySpeed::Bulk;
+  bool memory_gate = false, stored_modulus = false;
+  bool has_history() const { return memory_gate || stored_modulus; }
+  // The history arrays' start (MODEL.md Sect. 2): the critical densities of
+  // each particle's elastic window, rho_c+- = phi_c+-(phi0) rho_s, and K(phi0).
+  void init_history(Particles& p) const {
+    const std::size_t n = p.size();
+    if (memory_gate && p.yield_density_plus.size() != n) {
+      p.yield_density_plus.resize(n), p.yield_density_minus.resize(n);
+      for (std::size_t a = 0; a < n; ++a) {
+        p.yield_density_plus[a] = material.phi_c_plus(p.phi0[a]) * rho_s;
+        p.yield_density_minus[a] = material.phi_c_minus(p.phi0[a]) * rho_s;
+      }
+    }
+    if (stored_modulus && p.yield_modulus.size() != n) {
+      p.yield_modulus.resize(n);
+      for (std::size_t a = 0; a < n; ++a) p.yield_modulus[a] = material.bulk_modulus(p.phi0[a]);
+    }
+  }
+  ConstitutiveState evaluate_at(const Particles& p, std::size_t a) const {
+    return evaluate(p.density[a], p.phi0[a], stored_modulus ? p.yield_modulus[a] : 0.0);
+  }
   // Sigma(phi) and T(phi) are evaluated once, for the pressure and for Y.
-  ConstitutiveState evaluate(double rho, double phi0) const {
+  // k_stored > 0: the stored modulus of mu and c (stored_modulus).
+  ConstitutiveState evaluate(double rho, double phi0, double k_stored = 0.0) const {
     double phi = rho / rho_s;
-    double k = material.bulk_modulus(phi);
+    double k = k_stored > 0 ? k_stored : material.bulk_modulus(phi);
     double mu = material.params().shear_ratio * k;
     Regime path;
     // (without plasticity a window of +-infinity, which never binds)
@@ -89,27 +122,44 @@ struct PorousLaw {
   // End of step: phi0 reset (Sect. 2) and the von Mises limiter (Sect. 3),
   // S <- f S, f = min(Y^2 / (3 J2), 1) or its square root. Returns true when
   // the particle yielded; `out`, if given, says how.
-  bool commit(double rho, double& phi0, double* S, CommitOutcome* out = nullptr) const {
+  // With the history switches, particle a's history is read and moved.
+  bool commit_at(Particles& p, std::size_t a, double* S, CommitOutcome* out) const {
+    if (!has_history()) return commit(p.density[a], p.phi0[a], S, out);
+    return commit(p.density[a], p.phi0[a], S, out, memory_gate ? &p.yield_density_plus[a] : nullptr,
+                  memory_gate ? &p.yield_density_minus[a] : nullptr, stored_modulus ? &p.yield_modulus[a] : nullptr);
+  }
+  bool commit(double rho, double& phi0, double* S, CommitOutcome* out = nullptr, double* rho_c_plus = nullptr,
+              double* rho_c_minus = nullptr, double* k_stored = nullptr) const {
     if (!plastic) return false;
     double phi = rho / rho_s;
     const PorousMaterial::Strengths limits = material.strengths(phi);
     Regime regime;
-    material.commit(phi, phi0, limits, regime);
+    material.pressure(phi, phi0, &limits, &regime);
+    // The memory gate: a reset only beyond the last yield's density.
+    const bool reset = (regime == Regime::Compaction && (!rho_c_plus || rho >= *rho_c_plus)) ||
+                       (regime == Regime::Tension && (!rho_c_minus || rho <= *rho_c_minus));
+    if (reset) {
+      material.commit(phi, phi0, limits, regime);
+      if (rho_c_plus && regime == Regime::Compaction) *rho_c_plus = rho;
+      if (rho_c_minus && regime == Regime::Tension) *rho_c_minus = rho;
+      if (k_stored) *k_stored = material.bulk_modulus(phi);
+    }
     const double f = yield_factor(PorousMaterial::shear_strength(limits), S);
     if (f < 1.0)
       for (int c = 0; c < 6; ++c) S[c] *= f;
     if (out) out->regime = regime, out->shear_factor = f;
     return f < 1.0 || regime != Regime::Elastic;
   }
-  // The elastic energies (above) of a particle of mass m [kg]: the bulk one
-  // on the elastic line of Eq. 9 through phi0, with K(phi0) (MODEL.md
-  // Sect. 2), the shear one with mu = K(phi)/2 of the current phi (Sect. 1).
-  double bulk_energy(double m, double rho, double phi0) const {
-    return elastic_line_energy(m, material.bulk_modulus(phi0), rho, phi0 * rho_s);
+  // The elastic energies (above) of a particle: the bulk one on the elastic
+  // line of Eq. 9 through phi0, with K(phi0) (MODEL.md Sect. 2), the shear
+  // one with mu = K(phi)/2 of the current phi (Sect. 1) or of the stored K.
+  double bulk_energy_at(const Particles& p, std::size_t a) const {
+    return elastic_line_energy(p.mass[a], material.bulk_modulus(p.phi0[a]), p.density[a], p.phi0[a] * rho_s);
   }
-  double shear_compliance(double m, double rho) const {
-    const double mu = material.shear_modulus(rho / rho_s);
-    return mu > 0 ? m / (4.0 * rho * mu) : 0.0;
+  double shear_compliance_at(const Particles& p, std::size_t a) const {
+    const double k = stored_modulus ? p.yield_modulus[a] : material.bulk_modulus(p.density[a] / rho_s);
+    const double mu = material.params().shear_ratio * k;
+    return mu > 0 ? p.mass[a] / (4.0 * p.density[a] * mu) : 0.0;
   }
   // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
   // surface), given Y = sqrt(Sigma(phi) |T(phi)|) of the current phi
@@ -133,10 +183,16 @@ struct ElasticLaw {
   }
   bool commit(double, double&, double*, CommitOutcome* = nullptr) const { return false; }
   double yield_factor(double, const double*) const { return 1.0; }
-  double bulk_energy(double m, double rho, double phi0) const {
-    return elastic_line_energy(m, bulk_modulus, rho, phi0 * rho_s);
+  bool has_history() const { return false; }
+  void init_history(Particles&) const {}
+  ConstitutiveState evaluate_at(const Particles& p, std::size_t a) const { return evaluate(p.density[a], p.phi0[a]); }
+  bool commit_at(Particles&, std::size_t, double*, CommitOutcome*) const { return false; }
+  double bulk_energy_at(const Particles& p, std::size_t a) const {
+    return elastic_line_energy(p.mass[a], bulk_modulus, p.density[a], p.phi0[a] * rho_s);
   }
-  double shear_compliance(double m, double rho) const { return shear_modulus > 0 ? m / (4.0 * rho * shear_modulus) : 0.0; }
+  double shear_compliance_at(const Particles& p, std::size_t a) const {
+    return shear_modulus > 0 ? p.mass[a] / (4.0 * p.density[a] * shear_modulus) : 0.0;
+  }
 };
 
 }  // namespace dustsph

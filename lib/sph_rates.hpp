@@ -383,7 +383,7 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     const double rho = p.density[a];
-    const auto st = law.evaluate(rho, p.phi0[a]);
+    const auto st = law.evaluate_at(p, a);
     const double inv_rho2 = 1.0 / (rho * rho);
     double S[6];
     for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];

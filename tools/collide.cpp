@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
     if (!carried.empty() && !integrator.restore_carried(carried, pf.particles.size()))
       throw Error("the checkpoint's /integrator rates do not fit this scene; remove it to start over", ckpt);
     integrator.set_ledger(state.ledger);
+    integrator.solver().prepare(pf.particles);
     const std::string physics = integrator.solver().describe();
     t.info("physics: " + physics + "; " + std::to_string(pf.particles.size()) + " particles, h = " +
            std::to_string(h) + " m, t_end = " + std::to_string(rp.t_end) + " s");
