@@ -27,7 +27,7 @@ TEST_SRC := $(wildcard tests/unit/*.cpp)
 TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=build/tests/%.o)
 LIBA     := build/libdustsph.a
 
-.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation
+.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
 all: $(TOOLS)
 
 deps:
@@ -79,7 +79,7 @@ demo: deps
 	@$(MAKE) --no-print-directory all
 	pipelines/demo.sh
 
-validate bench paper accuracy initial outcome threshold stability dissipation: deps
+validate bench paper accuracy initial outcome threshold stability dissipation energy energy-report: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory -C pipelines $@
 

@@ -136,6 +136,7 @@ include paper.mk
 include outcome.mk
 include threshold.mk
 include dissipation.mk
+include energy.mk
 include bench.mk
 
 # ==============================================================================
