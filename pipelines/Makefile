@@ -10,6 +10,34 @@ RUNS := $(ROOT)/runs
 DOCS := $(ROOT)/docs
 PY   := /usr/bin/python3
 
+# --- where the expensive commands run (docs/performance.md, "Sweeps on a cluster") --
+# The sweeps' expensive commands are each run's collide (paper, outcome) and
+# each bisected row of the threshold (threshold.py, which runs its collides).
+# LAUNCH: a prefix for them, e.g. inside a Slurm allocation
+#   make -j8 paper RES=full LAUNCH="srun --exclusive -N1 -n1 -c16" THREADS=16
+# Empty (the default), the commands are today's, word for word.
+# SUBMIT=sbatch: each of them is a batch job of its own, which make waits
+# for (sbatch --wait), so the digest is made and committed as the run ends;
+# make -jN keeps N jobs in the queue. SBATCH_ARGS are added to each sbatch
+# (e.g. "-c16 -t 2:00:00"). A job's name is its run folder, and a job waits
+# for an earlier one of the same name (--dependency=singleton), so a make
+# restarted while jobs still run does not run a collide twice at once; the
+# job skips a collide whose output is newer than its input. The job's
+# stdout and stderr go to slurm-<jobid>.out in the run folder, the stages'
+# own logs where they go without SUBMIT. A killed job leaves collide's
+# checkpoint (written on SIGTERM): make again resumes it.
+LAUNCH      ?=
+SUBMIT      ?=
+SBATCH_ARGS ?=
+# shell_quote(text): text in single quotes for sh.
+shell_quote = '$(subst ','\'',$(1))'
+# as_job(folder, command[, target, prerequisite]): the command, or with
+# SUBMIT set, a batch job that runs it in this folder (the working directory
+# of make); with a target, the job does nothing if target is newer than
+# prerequisite when it starts.
+as_job = $(if $(SUBMIT),mkdir -p $(1) && $(SUBMIT) --wait --job-name=$(abspath $(1)) --dependency=singleton \
+  --output=$(1)/slurm-%j.out $(SBATCH_ARGS) --wrap $(call shell_quote,$(if $(3),[ $(3) -nt $(4) ] || )$(2)),$(2))
+
 .PHONY: all initial
 all: initial
 

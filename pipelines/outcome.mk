@@ -52,7 +52,8 @@ OUT_CSVS := $(foreach r,$(OUT_RES),$(foreach v,$(OUT_V),$(foreach x,$(OUT_VARIAN
 .PHONY: outcome
 outcome: $(DOCS)/outcome.md
 
-# One run: mkgrid, collide with snapshots (resumable), then the analysis.
+# One run: mkgrid, collide with snapshots (resumable; behind LAUNCH, or a
+# batch job of its own with SUBMIT: pipelines/Makefile), then the analysis.
 # The tools are order-only: a rebuilt collide does not redo a finished run
 # (an hour at full resolution); its version is in the run's provenance, and
 # a run is redone by removing its directory.
@@ -64,8 +65,8 @@ $(OUT_DIR)/%/outcome.csv: $(ROOT)/tools/outcome-vs-time.py | $(BIN)/mkgrid $(BIN
 	$(eval var := $(word 3,$(parts)))
 	test -f $(@D)/grid.h5 || $(BIN)/mkgrid --quiet --config scenes/paper.toml $(grid_set) \
 	  --set projectile.velocity=$(vel) $(var_set_$(var)) -o $(@D)/grid.h5
-	$(BIN)/collide --quiet --resume --force $(@D)/grid.h5 -o $(@D)/final.h5 \
-	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log
+	$(call as_job,$(@D),$(LAUNCH) $(BIN)/collide --quiet --resume --force $(@D)/grid.h5 -o $(@D)/final.h5 \
+	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log,$(@D)/final.h5,$(@D)/grid.h5)
 	$(PY) $(ROOT)/tools/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap[0-9][0-9][0-9].h5 $(@D)/final.h5 > $(@D)/outcome.txt
 
 $(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/tools/outcome-report.py outcome_notes.md outcome_preface.md

@@ -104,6 +104,9 @@ MISSING_RUNS   := $(notdir $(basename $(filter-out $(DONE_DIGESTS),$(PAPER_DIGES
 logged = $(2) 2> $(1) || { echo "failed; the end of $(1):" >&2; tail -n 5 $(1) >&2; exit 1; }
 # The same, appending: collide's log keeps every attempt of an interrupted run.
 logged_append = $(2) 2>> $(1) || { echo "failed; the end of $(1):" >&2; tail -n 5 $(1) >&2; exit 1; }
+# The same for collide, behind LAUNCH or as a batch job with SUBMIT (pipelines/Makefile);
+# $(3), $(4): its output and input (a job finds its output newer: nothing to do).
+logged_job = $(call as_job,$(patsubst %/,%,$(dir $(1))),$(2) 2>> $(1),$(3),$(4)) || { echo "failed; the end of $(1):" >&2; tail -n 5 $(1) >&2; exit 1; }
 
 # --- the rules of one run: a template, instantiated per (sigma, v0, seed) --------
 # $(1) sigma, $(2) v0, $(3) seed. $$ defers to the recipe's execution.
@@ -119,9 +122,9 @@ $(call run_dir,$(1),$(2),$(3))/clumps.h5: $(call run_dir,$(1),$(2),$(3))/grid.h5
 $(call run_dir,$(1),$(2),$(3))/collide.h5: $(call run_dir,$(1),$(2),$(3))/$(if $(call is_zero,$(1)),grid.h5,clumps.h5) | $(BIN)/collide
 	@if [ -e $$(@D)/collide.checkpoint.h5 ] && [ $$(@D)/collide.checkpoint.h5 -ot $$< ]; then \
 	  echo "removing the stale checkpoint $$(@D)/collide.checkpoint.h5"; rm -f $$(@D)/collide.checkpoint.h5; fi
-	$$(call logged_append,$$(@D)/collide.log,OMP_NUM_THREADS=$(THREADS) $(BIN)/collide --force --resume $$< -o $$@ \
+	$$(call logged_job,$$(@D)/collide.log,OMP_NUM_THREADS=$(THREADS) $$(LAUNCH) $(BIN)/collide --force --resume $$< -o $$@ \
 	  --set run.t_end=$(T_END) $(if $(SETTLE),--set run.stop_when_settled=true --set run.settle_time=$(SETTLE)) \
-	  $(if $(SETTLE_AFTER),--set run.settle_after=$(SETTLE_AFTER)) > $$(@D)/collide.txt)
+	  $(if $(SETTLE_AFTER),--set run.settle_after=$(SETTLE_AFTER)) > $$(@D)/collide.txt,$$@,$$<)
 	@cat $$(@D)/collide.txt
 
 $(call run_dir,$(1),$(2),$(3))/fof.h5: $(call run_dir,$(1),$(2),$(3))/collide.h5 | $(BIN)/fof

@@ -3,7 +3,8 @@
 # each resolution, phi_sigma and variant, tools/threshold.py bisects the
 # impact speed for the highest speed that sticks (m1/m_tot >= 0.95) and the
 # lowest that fragments (m1/m_tot <= 0.8). Runs are kept in runs/threshold/
-# and reused, so an interrupted sweep resumes.
+# and reused, so an interrupted sweep resumes. A row's bisection runs behind
+# LAUNCH, or as a batch job of its own with SUBMIT (pipelines/Makefile).
 #   make -C pipelines threshold                      (the committed rows)
 #   make -C pipelines ../runs/threshold/quarter_s0_default/threshold.csv
 # A directory is <res>_s<phi_sigma>_<variant>; each resolution has its end
@@ -124,8 +125,8 @@ $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 	$(eval res := $(word 1,$(parts)))
 	$(eval sig := $(patsubst s%,%,$(word 2,$(parts))))
 	$(eval var := $(word 3,$(parts)))
-	$(PY) $(ROOT)/tools/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
-	  --t-end $(th_t_end_$(res)) --lo $(th_lo_$(res)) --hi $(th_hi_$(res)) --work $(@D) --label $(var) $(th_set_$(var)) $(th_args_$*)
+	$(call as_job,$(@D),$(LAUNCH) $(PY) $(ROOT)/tools/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
+	  --t-end $(th_t_end_$(res)) --lo $(th_lo_$(res)) --hi $(th_hi_$(res)) --work $(@D) --label $(var) $(th_set_$(var)) $(th_args_$*))
 
 # At full resolution (an hour a run) the row is bracketed by the outcome runs
 # at the paper's two speeds (outcome.mk, snapshots every 0.05 s to 0.3 s)
