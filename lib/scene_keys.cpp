@@ -106,6 +106,9 @@ const std::vector<KeySpec>& Scene::keys() {
        "fields with M_a^-1 (docs/collide.md)"},
       {"sph.continuity", KeyType::String, "\"volume\"", "", 0, 0, false, false, "volume|mass", "",
        "continuity: volume, d rho_a/dt = rho_a sum_b (m_b/rho_b) v_ab.grad W; mass, sum_b m_b v_ab.grad W"},
+      {"sph.strain_rate_weight", KeyType::String, "\"neighbour\"", "", 0, 0, false, false, "neighbour|own", "",
+       "weight of neighbour b in the strain rate: neighbour, m_b/rho_b (MODEL.md Sect. 4); own, m_b/rho_a "
+       "(miluphcuda's, and the momentum equation's: docs/collide.md, the energy ledger)"},
       {"sph.xsph", KeyType::Real, "0.0", "", 0, 1, false, false, "", "1", "XSPH epsilon (0: off)"},
 
       {"integrator.courant", KeyType::Real, "0.3", "", 0, 1, true, false, "", "1",

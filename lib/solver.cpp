@@ -81,7 +81,8 @@ class SolverImpl final : public Solver {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
            (Xsph ? ", XSPH" : "") + (Correct ? ", corrected velocity gradient" : "") +
            (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? ", Balsara switch" : "") +
-           (Switch && params_.lagged_switch ? " (lagged by one step)" : "");
+           (Switch && params_.lagged_switch ? " (lagged by one step)" : "") +
+           (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "");
   }
 
  private:
@@ -129,6 +130,7 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   sp.art_n = scene.real("sph.artificial_stress_n");
   sp.xsph = scene.real("sph.xsph");
   sp.dx = dx;
+  sp.own_strain_weight = scene.string("sph.strain_rate_weight") == "own";
   sp.yield_limited_rates = scene.string("integrator.scheme") == "leapfrog";
   // The lagged switch carries each particle's factor from one step's force
   // evaluation to the next, which only the leapfrog's one evaluation a step

@@ -69,6 +69,12 @@ struct SphParams {
   // The vector pair loop where it covers the scene's terms (vector_pairs());
   // false runs the generic loop, the reference of the unit tests.
   bool vector_pairs = true;
+  // The strain rate's neighbour weight (sph.strain_rate_weight): false,
+  // m_b/rho_b as the continuity's (MODEL.md Sect. 4); true, m_b/rho_a as
+  // miluphcuda's and as the momentum equation's own (docs/collide.md, the
+  // energy ledger): (grad v)_a = -(1/rho_a) sum_b m_b v_ab (x) grad W_ab.
+  // The continuity keeps its form. The generic loop only.
+  bool own_strain_weight = false;
 };
 
 // Time derivatives of the state, and what the step-size control needs.
@@ -470,7 +476,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   }
   if (lagged) out.av_switch.resize(n);
   constexpr bool kVector = vector_pairs<Viscosity, ArtificialStress, Xsph, Correct, MassContinuity>();
-  const bool vector = kVector && sp.vector_pairs;
+  const bool vector = kVector && sp.vector_pairs && !sp.own_strain_weight;
   if (vector) write_records(p, s, Switch);
 
   const CubicSpline kernel(sp.h);
@@ -503,6 +509,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double div_mass = 0;                                   // sum_b m_b v_ab . grad W_ab
     double visc_power = 0;                                 // sum_b m_b Pi_ab v_ab . grad W_ab
     double art_power = 0;  // sum_b m_b f^n (R_a + R_b) : (v_ab (x) grad W_ab)
+    double div_vol = 0;    // sum_b V_b v_ab . grad W_ab (the continuity's, with own strain weights)
 #if defined(__AVX512F__)
     if (kVector && vector) {
       const std::size_t m8 = (m + 7) / 8 * 8;
@@ -526,8 +533,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       const double* __restrict P3 = s.P[3].data();
       const double* __restrict P4 = s.P[4].data();
       const double* __restrict P5 = s.P[5].data();
+      const double* __restrict strain_weight = sp.own_strain_weight ? mass : vol;  // m_b or V_b
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
-                              div_mass, visc_power, art_power) reduction(max : mu_max)
+                              div_mass, visc_power, art_power, div_vol) reduction(max : mu_max)
       for (std::size_t q = 0; q < m; ++q) {
         const std::int64_t b = bidx[q];
         const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];  // x_ab
@@ -537,11 +545,12 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
         const double F = kernel.gradient_factor_nonzero(r);
         const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
         const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
-        const double Vb = vol[b];
+        const double Vb = vol[b], Wb = strain_weight[b];
         // (v_b - v_a) (x) grad W = -v_ab (x) grad W
-        G0 -= Vb * ux * gx, G1 -= Vb * ux * gy, G2 -= Vb * ux * gz;
-        G3 -= Vb * uy * gx, G4 -= Vb * uy * gy, G5 -= Vb * uy * gz;
-        G6 -= Vb * uz * gx, G7 -= Vb * uz * gy, G8 -= Vb * uz * gz;
+        G0 -= Wb * ux * gx, G1 -= Wb * ux * gy, G2 -= Wb * ux * gz;
+        G3 -= Wb * uy * gx, G4 -= Wb * uy * gy, G5 -= Wb * uy * gz;
+        G6 -= Wb * uz * gx, G7 -= Wb * uz * gy, G8 -= Wb * uz * gz;
+        div_vol += Vb * (ux * gx + uy * gy + uz * gz);
         if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
           const double VF = -Vb * F;
           M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
@@ -585,6 +594,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       }
     }
     double G[9] = {G0, G1, G2, G3, G4, G5, G6, G7, G8};
+    if (sp.own_strain_weight)
+      for (double& g : G) g /= rho_a;
+    G0 = G[0], G4 = G[4], G8 = G[8], G1 = G[1], G2 = G[2], G3 = G[3], G5 = G[5], G6 = G[6], G7 = G[7];
     // The next evaluation's factor (lagged switch), from the raw gradient:
     // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
     if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
@@ -592,7 +604,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
     if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,
               out.dpos[2][a] = vza + sp.xsph * wz;
-    out.drho[a] = MassContinuity ? div_mass : -rho_a * (G[0] + G[4] + G[8]);
+    out.drho[a] = MassContinuity ? div_mass
+                  : sp.own_strain_weight ? rho_a * div_vol
+                                         : -rho_a * (G[0] + G[4] + G[8]);
     out.power_pressure[a] = s.pressure[a] * s.vol[a] / rho_a * out.drho[a];
     out.power_viscous[a] = 0.5 * p.mass[a] * visc_power;
     if (ArtificialStress) out.power_art_stress[a] = -0.5 * p.mass[a] * art_power;

@@ -4,7 +4,8 @@
 # ledger (docs/collide.md, "The energy ledger"). A case is
 # <res>_s<phi_sigma>_<variant>_v<speed>; the variants are threshold.mk's
 # (th_set_<variant>). Each run is kept in runs/energy/ and resumable; its
-# ledger and outcome (a few kB) are committed in docs/outcome/energy/.
+# ledger and outcome (a few kB) are committed in docs/outcome/energy/. LAUNCH
+# and SUBMIT as for the other sweeps (pipelines/Makefile).
 #   make -C pipelines energy
 #   make -C pipelines ../docs/outcome/energy/half_s0_default_v13/ledger.csv
 # ==============================================================================
@@ -15,15 +16,17 @@ EN_DOC    := $(DOCS)/outcome/energy
 # (docs/outcome/threshold_candidates.csv): the default 12/13 m/s homogeneous
 # and 15/17 m/s at phi_sigma 0.05, noswitch 21/22 and 16/17 m/s.
 EN_CASES  ?= half_s0_default_v13 half_s0.05_default_v13 half_s0_noswitch_v17 half_s0.05_noswitch_v17 \
-             quarter_s0_default_v16 quarter_s0.05_default_v16
+             half_s0_consistent_v13 half_s0.05_consistent_v13 \
+             quarter_s0_default_v16 quarter_s0.05_default_v16 quarter_s0_consistent_v16 quarter_s0.05_consistent_v16
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
 define EN_RUN
 $(EN_DOC)/$(1)/ledger.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/tools/energy.py
-	$(PY) $(ROOT)/tools/energy.py run --bin $(BIN) --scene scenes/paper.toml --res $(call en_word,$(1),1) \
-	  --sigma $(patsubst s%,%,$(call en_word,$(1),2)) --v $(patsubst v%,%,$(call en_word,$(1),4)) \
-	  --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1) $(th_set_$(call en_word,$(1),3))
+	$(call as_job,$(EN_DIR)/$(1),$(LAUNCH) $(PY) $(ROOT)/tools/energy.py run --bin $(BIN) --scene scenes/paper.toml \
+	  --res $(call en_word,$(1),1) --sigma $(patsubst s%,%,$(call en_word,$(1),2)) \
+	  --v $(patsubst v%,%,$(call en_word,$(1),4)) --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1) \
+	  $(th_set_$(call en_word,$(1),3)))
 	@mkdir -p $(EN_DOC)/$(1)
 	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
 	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv

@@ -61,6 +61,18 @@ th_set_lfav0.25      := $(TH_NOSWITCH) --set sph.alpha=0.25 --set sph.beta=0.25
 th_set_lfbalsara     := --set sph.av_switch=balsara
 th_set_lfsqrtlimiter := $(TH_NOSWITCH) --set material.yield_limiter=sqrt
 th_set_lfmasscont    := $(TH_NOSWITCH) --set sph.continuity=mass
+# The energy-consistent formulation on the default (docs/collide.md, the
+# energy ledger): the strain rate and the continuity both with the momentum
+# equation's weights m_b/rho_a, so that the semi-discrete system conserves
+# energy; and the two conventions of miluphcuda's Sirono code that keep a
+# plastic history, each alone on the default and on noswitch.
+th_set_consistent    := --set sph.strain_rate_weight=own --set sph.continuity=mass
+th_set_ownweight     := --set sph.strain_rate_weight=own
+th_set_gated         := --set material.reset_memory=gated
+th_set_yieldmodulus  := --set material.shear_modulus_from=yield
+th_set_nsownweight   := $(TH_NOSWITCH) $(th_set_ownweight)
+th_set_nsgated       := $(TH_NOSWITCH) $(th_set_gated)
+th_set_nsyieldmodulus := $(TH_NOSWITCH) $(th_set_yieldmodulus)
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
