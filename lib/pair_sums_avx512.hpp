@@ -144,9 +144,13 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* id
     const __m512d mu = _mm512_div_pd(_mm512_mul_pd(h, avx512::min(vdotx, zero)), _mm512_add_pd(r2, eta2));
     const __m512d c_ab = _mm512_mul_pd(half, _mm512_add_pd(ca, f[kRecC]));
     const __m512d rho_ab = _mm512_mul_pd(half, _mm512_add_pd(rho_a, f[kRecRho]));
-    __m512d Pi = _mm512_div_pd(_mm512_fmadd_pd(_mm512_mul_pd(neg_alpha, c_ab), mu, _mm512_mul_pd(_mm512_mul_pd(beta, mu), mu)),
-                               rho_ab);
-    if (Switch) Pi = _mm512_mul_pd(Pi, _mm512_mul_pd(half, _mm512_add_pd(swa, f[kRecSwitch])));
+    const __m512d Pi_raw = _mm512_div_pd(
+        _mm512_fmadd_pd(_mm512_mul_pd(neg_alpha, c_ab), mu, _mm512_mul_pd(_mm512_mul_pd(beta, mu), mu)), rho_ab);
+    __m512d Pi = Pi_raw, sw = one;
+    if (Switch) {
+      sw = _mm512_mul_pd(half, _mm512_add_pd(swa, f[kRecSwitch]));
+      Pi = _mm512_mul_pd(Pi_raw, sw);
+    }
     mu_max = avx512::max(mu_max, _mm512_sub_pd(zero, mu));
     const __m512d Txx = _mm512_sub_pd(_mm512_add_pd(Pa0, f[kRecP0]), Pi);
     const __m512d Txy = _mm512_add_pd(Pa1, f[kRecP1]), Txz = _mm512_add_pd(Pa2, f[kRecP2]);
@@ -154,7 +158,12 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* id
     const __m512d Tyz = _mm512_add_pd(Pa4, f[kRecP4]);
     const __m512d Tzz = _mm512_sub_pd(_mm512_add_pd(Pa5, f[kRecP5]), Pi);
     const __m512d mb = f[kRecMass];
-    visc = _mm512_fmadd_pd(_mm512_mul_pd(mb, Pi), _mm512_mul_pd(F, vdotx), visc);
+    // The ledger's viscous power from Pi_raw and the switch factor, not from
+    // Pi itself: a fourth use of the product Pi would keep the compiler from
+    // contracting its three subtractions above into fused multiply-adds,
+    // and change the rates' rounding.
+    const __m512d visc_term = _mm512_mul_pd(_mm512_mul_pd(mb, Pi_raw), _mm512_mul_pd(F, vdotx));
+    visc = Switch ? _mm512_fmadd_pd(visc_term, sw, visc) : _mm512_add_pd(visc_term, visc);
     ax = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Txz, gz, _mm512_fmadd_pd(Txy, gy, _mm512_mul_pd(Txx, gx))), ax);
     ay = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Tyz, gz, _mm512_fmadd_pd(Tyy, gy, _mm512_mul_pd(Txy, gx))), ay);
     az = _mm512_fmadd_pd(mb, _mm512_fmadd_pd(Tzz, gz, _mm512_fmadd_pd(Tyz, gy, _mm512_mul_pd(Txz, gx))), az);

@@ -101,9 +101,10 @@ const std::vector<KeySpec>& Scene::keys() {
        "artificial stress epsilon against the tensile instability (Gray et al. 2001; 0: off)"},
       {"sph.artificial_stress_n", KeyType::Real, "4", "", 0, inf, true, true, "", "1",
        "exponent n of the artificial stress factor (W/W(dx))^n"},
-      {"sph.gradient_correction", KeyType::String, "\"none\"", "", 0, 0, false, false, "none|velocity", "",
-       "kernel-gradient correction: none, or the velocity gradient (continuity, strain rate) made exact for linear "
-       "fields with M_a^-1 (docs/collide.md)"},
+      {"sph.gradient_correction", KeyType::String, "\"none\"", "", 0, 0, false, false, "none|velocity|all", "",
+       "kernel-gradient correction: none; velocity, the velocity gradient (continuity, strain rate) made exact for "
+       "linear fields with M_a^-1 (docs/collide.md); all, every kernel gradient (forces, viscosity, continuity, "
+       "strain rate: miluphcuda's tensorial correction)"},
       {"sph.continuity", KeyType::String, "\"volume\"", "", 0, 0, false, false, "volume|mass", "",
        "continuity: volume, d rho_a/dt = rho_a sum_b (m_b/rho_b) v_ab.grad W; mass, sum_b m_b v_ab.grad W"},
       {"sph.strain_rate_weight", KeyType::String, "\"neighbour\"", "", 0, 0, false, false, "neighbour|own", "",

@@ -79,7 +79,7 @@ class SolverImpl final : public Solver {
   bool xsph() const override { return Xsph; }
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
-           (Xsph ? ", XSPH" : "") + (Correct ? ", corrected velocity gradient" : "") +
+           (Xsph ? ", XSPH" : "") + (Correct ? (params_.correct_all ? ", every kernel gradient corrected" : ", corrected velocity gradient") : "") +
            (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? ", Balsara switch" : "") +
            (Switch && params_.lagged_switch ? " (lagged by one step)" : "") +
            (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "");
@@ -115,7 +115,7 @@ std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& w
   const std::string cont = scene.string("sph.continuity");
   const bool viscosity = sp.alpha > 0 || sp.beta > 0;
   const std::string sw = scene.string("sph.av_switch");
-  Flags f{viscosity, sp.art_eps > 0, sp.xsph > 0, grad == "velocity", cont == "mass", viscosity && sw != "none"};
+  Flags f{viscosity, sp.art_eps > 0, sp.xsph > 0, grad != "none", cont == "mass", viscosity && sw != "none"};
   return dispatch<Law>(std::move(law), sp, what, f);
 }
 
@@ -131,6 +131,7 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   sp.xsph = scene.real("sph.xsph");
   sp.dx = dx;
   sp.own_strain_weight = scene.string("sph.strain_rate_weight") == "own";
+  sp.correct_all = scene.string("sph.gradient_correction") == "all";
   sp.yield_limited_rates = scene.string("integrator.scheme") == "leapfrog";
   // The lagged switch carries each particle's factor from one step's force
   // evaluation to the next, which only the leapfrog's one evaluation a step

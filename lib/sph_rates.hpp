@@ -75,6 +75,13 @@ struct SphParams {
   // energy ledger): (grad v)_a = -(1/rho_a) sum_b m_b v_ab (x) grad W_ab.
   // The continuity keeps its form. The generic loop only.
   bool own_strain_weight = false;
+  // With the Correct flag: false corrects the velocity gradient only
+  // (sph.gradient_correction = velocity); true corrects every kernel
+  // gradient of the pair loop (= all, miluphcuda's TENSORIAL_CORRECTION):
+  // particle a's stress term with C_a grad W, b's with C_b grad W, the
+  // viscosity, continuity and strain rate with the mean (C_a + C_b)/2 grad W,
+  // C = M^-1 from a pass of its own (correction_matrices).
+  bool correct_all = false;
 };
 
 // Time derivatives of the state, and what the step-size control needs.
@@ -127,6 +134,7 @@ struct StageScratch {
   std::vector<double> pressure;      // p [Pa], for the ledger's pressure power
   std::vector<double> stress_scale;  // the von Mises factor the rates apply to S (1: none)
   std::vector<double> av_switch;  // Balsara factor f_a (Switch only)
+  std::array<std::vector<double>, 6> C;  // correction matrix C_a = M_a^-1, symmetric (correct_all only)
   NeighbourRecords records;       // the vector pair loop's view of each particle
 };
 
@@ -277,19 +285,29 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
   return pairs;
 }
 
-// G <- G M^-1 for the symmetric M (xx xy xz yy yz zz): the kernel-gradient
-// correction of the velocity gradient. Where M is near singular (a particle
-// with few, one-sided neighbours) the raw gradient is kept, with the bounds of
-// miluphcuda: det M in [0.2, 5] and no entry of M^-1 beyond 5 in modulus.
-inline void correct_gradient(double m0, double m1, double m2, double m3, double m4, double m5, double* G) {
+// The inverse C = M^-1 of the symmetric M (xx xy xz yy yz zz), written to
+// inv (same order); false, and inv untouched, where M is near singular (a
+// particle with few, one-sided neighbours), with the bounds of miluphcuda:
+// det M in [0.2, 5] and no entry of M^-1 beyond 5 in modulus.
+inline bool correction_inverse(double m0, double m1, double m2, double m3, double m4, double m5, double* inv6) {
   const double c0 = m3 * m5 - m4 * m4, c1 = m2 * m4 - m1 * m5, c2 = m1 * m4 - m2 * m3;
   const double det = m0 * c0 + m1 * c1 + m2 * c2;
-  if (!(det >= 0.2 && det <= 5.0)) return;
+  if (!(det >= 0.2 && det <= 5.0)) return false;
   const double id = 1.0 / det;
   const double i0 = c0 * id, i1 = c1 * id, i2 = c2 * id;
   const double i3 = (m0 * m5 - m2 * m2) * id, i4 = (m1 * m2 - m0 * m4) * id, i5 = (m0 * m3 - m1 * m1) * id;
   for (double v : {i0, i1, i2, i3, i4, i5})
-    if (std::abs(v) > 5.0) return;
+    if (std::abs(v) > 5.0) return false;
+  inv6[0] = i0, inv6[1] = i1, inv6[2] = i2, inv6[3] = i3, inv6[4] = i4, inv6[5] = i5;
+  return true;
+}
+
+// G <- G M^-1: the kernel-gradient correction of the velocity gradient; the
+// raw gradient is kept where M is near singular (correction_inverse).
+inline void correct_gradient(double m0, double m1, double m2, double m3, double m4, double m5, double* G) {
+  double ci[6];
+  if (!correction_inverse(m0, m1, m2, m3, m4, m5, ci)) return;
+  const double i0 = ci[0], i1 = ci[1], i2 = ci[2], i3 = ci[3], i4 = ci[4], i5 = ci[5];
   const double inv[9] = {i0, i1, i2, i1, i3, i4, i2, i4, i5};
   double out[9];
   for (int r = 0; r < 3; ++r)
@@ -369,6 +387,35 @@ inline void balsara_factors(const Particles& p, const CellGrid& grid, int reach,
     s.av_switch[a] = balsara_factor(div, curl_x, curl_y, curl_z, s.bulk_speed[a], h);
   };
   for_each_neighbourhood(p, grid, reach, h * h, gradient_pass);
+}
+
+// The correction matrices C_a = M_a^-1 of every particle (identity where M_a
+// is near singular), M_a = sum_b V_b (x_b - x_a) (x) grad W_ab
+// = -sum_b V_b F_ab x_ab (x) x_ab: a gather pass before the pair loop, which
+// needs C_b of every neighbour (SphParams::correct_all).
+inline void correction_matrices(const Particles& p, const CellGrid& grid, int reach, double h, StageScratch& s) {
+  const std::size_t n = p.size();
+  for (auto& c : s.C) c.resize(n);
+  const CubicSpline kernel(h);
+  const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
+  const double* __restrict vol = s.vol.data();
+  const auto pass = [&](std::uint32_t a, const std::int64_t* __restrict bidx, std::size_t m) {
+    const double xa = x[a], ya = y[a], za = z[a];
+    double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0;
+#pragma omp simd simdlen(8) reduction(+ : M0, M1, M2, M3, M4, M5)
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::int64_t b = bidx[q];
+      const double dx = xa - x[b], dy = ya - y[b], dz = za - z[b];
+      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+      const double VF = -vol[b] * kernel.gradient_factor_nonzero(std::sqrt(r2));
+      M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
+      M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
+    }
+    double c[6] = {1, 0, 0, 1, 0, 1};
+    correction_inverse(M0, M1, M2, M3, M4, M5, c);
+    for (int k = 0; k < 6; ++k) s.C[k][a] = c[k];
+  };
+  for_each_neighbourhood(p, grid, reach, h * h, pass);
 }
 
 // The per-particle values of one evaluation, before its pair loop: sigma/rho^2
@@ -475,6 +522,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       balsara_factors(p, grid, reach, sp.h, s);
   }
   if (lagged) out.av_switch.resize(n);
+  const bool correct_all = Correct && sp.correct_all;
+  if (correct_all) correction_matrices(p, grid, reach, sp.h, s);
   constexpr bool kVector = vector_pairs<Viscosity, ArtificialStress, Xsph, Correct, MassContinuity>();
   const bool vector = kVector && sp.vector_pairs && !sp.own_strain_weight;
   if (vector) write_records(p, s, Switch);
@@ -534,6 +583,17 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       const double* __restrict P4 = s.P[4].data();
       const double* __restrict P5 = s.P[5].data();
       const double* __restrict strain_weight = sp.own_strain_weight ? mass : vol;  // m_b or V_b
+      // The correction of every gradient (SphParams::correct_all): C_a here,
+      // C_b from the pass's arrays.
+      const bool all = Correct && sp.correct_all;
+      const double Ca0 = all ? s.C[0][a] : 1.0, Ca1 = all ? s.C[1][a] : 0.0, Ca2 = all ? s.C[2][a] : 0.0;
+      const double Ca3 = all ? s.C[3][a] : 1.0, Ca4 = all ? s.C[4][a] : 0.0, Ca5 = all ? s.C[5][a] : 1.0;
+      const double* __restrict C0 = all ? s.C[0].data() : nullptr;
+      const double* __restrict C1 = all ? s.C[1].data() : nullptr;
+      const double* __restrict C2 = all ? s.C[2].data() : nullptr;
+      const double* __restrict C3 = all ? s.C[3].data() : nullptr;
+      const double* __restrict C4 = all ? s.C[4].data() : nullptr;
+      const double* __restrict C5 = all ? s.C[5].data() : nullptr;
 #pragma omp simd simdlen(8) reduction(+ : G0, G1, G2, G3, G4, G5, G6, G7, G8, ax, ay, az, wx, wy, wz, M0, M1, M2, M3, M4, M5, \
                               div_mass, visc_power, art_power, div_vol) reduction(max : mu_max)
       for (std::size_t q = 0; q < m; ++q) {
@@ -546,17 +606,27 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
         const double gx = F * dx, gy = F * dy, gz = F * dz;  // grad_a W_ab
         const double ux = vxa - vx[b], uy = vya - vy[b], uz = vza - vz[b];  // v_ab
         const double Vb = vol[b], Wb = strain_weight[b];
+        // With every gradient corrected: a's C_a grad W, b's C_b grad W and
+        // their mean (which stays antisymmetric in a and b); otherwise all grad W.
+        double gax = gx, gay = gy, gaz = gz, gbx = gx, gby = gy, gbz = gz, sx = gx, sy = gy, sz = gz;
+        if (Correct && all) {
+          gax = Ca0 * gx + Ca1 * gy + Ca2 * gz, gay = Ca1 * gx + Ca3 * gy + Ca4 * gz;
+          gaz = Ca2 * gx + Ca4 * gy + Ca5 * gz;
+          gbx = C0[b] * gx + C1[b] * gy + C2[b] * gz, gby = C1[b] * gx + C3[b] * gy + C4[b] * gz;
+          gbz = C2[b] * gx + C4[b] * gy + C5[b] * gz;
+          sx = 0.5 * (gax + gbx), sy = 0.5 * (gay + gby), sz = 0.5 * (gaz + gbz);
+        }
         // (v_b - v_a) (x) grad W = -v_ab (x) grad W
-        G0 -= Wb * ux * gx, G1 -= Wb * ux * gy, G2 -= Wb * ux * gz;
-        G3 -= Wb * uy * gx, G4 -= Wb * uy * gy, G5 -= Wb * uy * gz;
-        G6 -= Wb * uz * gx, G7 -= Wb * uz * gy, G8 -= Wb * uz * gz;
-        div_vol += Vb * (ux * gx + uy * gy + uz * gz);
+        G0 -= Wb * ux * sx, G1 -= Wb * ux * sy, G2 -= Wb * ux * sz;
+        G3 -= Wb * uy * sx, G4 -= Wb * uy * sy, G5 -= Wb * uy * sz;
+        G6 -= Wb * uz * sx, G7 -= Wb * uz * sy, G8 -= Wb * uz * sz;
+        div_vol += Vb * (ux * sx + uy * sy + uz * sz);
         if (Correct) {  // (x_b - x_a) (x) grad W = -F x_ab (x) x_ab
           const double VF = -Vb * F;
           M0 += VF * dx * dx, M1 += VF * dx * dy, M2 += VF * dx * dz;
           M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
         }
-        if (MassContinuity) div_mass += mass[b] * (ux * gx + uy * gy + uz * gz);
+        if (MassContinuity) div_mass += mass[b] * (ux * sx + uy * sy + uz * sz);
         double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
         double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
         if (ArtificialStress) {
@@ -566,10 +636,19 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           Tyz += fn * (Ra[YZ] + s.R[YZ][b]), Tzz += fn * (Ra[ZZ] + s.R[ZZ][b]);
           const double Qxx = Ra[XX] + s.R[XX][b], Qxy = Ra[XY] + s.R[XY][b], Qxz = Ra[XZ] + s.R[XZ][b];
           const double Qyy = Ra[YY] + s.R[YY][b], Qyz = Ra[YZ] + s.R[YZ][b], Qzz = Ra[ZZ] + s.R[ZZ][b];
-          art_power += mass[b] * fn *
-                       (Qxx * ux * gx + Qyy * uy * gy + Qzz * uz * gz + Qxy * (ux * gy + uy * gx) +
-                        Qxz * (ux * gz + uz * gx) + Qyz * (uy * gz + uz * gy));
+          if (Correct && all) {  // v_ab . (R_a C_a grad W + R_b C_b grad W)
+            const double* Rb[6] = {&s.R[XX][b], &s.R[XY][b], &s.R[XZ][b], &s.R[YY][b], &s.R[YZ][b], &s.R[ZZ][b]};
+            art_power += mass[b] * fn *
+                         (ux * (Ra[XX] * gax + Ra[XY] * gay + Ra[XZ] * gaz + *Rb[0] * gbx + *Rb[1] * gby + *Rb[2] * gbz) +
+                          uy * (Ra[XY] * gax + Ra[YY] * gay + Ra[YZ] * gaz + *Rb[1] * gbx + *Rb[3] * gby + *Rb[4] * gbz) +
+                          uz * (Ra[XZ] * gax + Ra[YZ] * gay + Ra[ZZ] * gaz + *Rb[2] * gbx + *Rb[4] * gby + *Rb[5] * gbz));
+          } else {
+            art_power += mass[b] * fn *
+                         (Qxx * ux * gx + Qyy * uy * gy + Qzz * uz * gz + Qxy * (ux * gy + uy * gx) +
+                          Qxz * (ux * gz + uz * gx) + Qyz * (uy * gz + uz * gy));
+          }
         }
+        double Pi = 0.0, Pi_raw = 0.0, sw = 1.0;
         if (Viscosity) {
           // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
           // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
@@ -577,16 +656,37 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
           const double c_ab = 0.5 * (ca + c_bulk[b]);
           const double rho_ab = 0.5 * (rho_a + rho[b]);
-          double Pi = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
-          if (Switch) Pi *= 0.5 * (swa + s.av_switch[b]);
+          Pi_raw = (-sp.alpha * c_ab * mu + sp.beta * mu * mu) / rho_ab;
+          Pi = Pi_raw;
+          if (Switch) sw = 0.5 * (swa + s.av_switch[b]), Pi *= sw;
           Txx -= Pi, Tyy -= Pi, Tzz -= Pi;
           mu_max = std::max(mu_max, -mu);
-          visc_power += mass[b] * Pi * F * vdotx;  // v_ab . grad W_ab = F v_ab . x_ab
+          // v_ab . grad W_ab = F v_ab . x_ab (the mean corrected gradient with
+          // all). From Pi_raw and sw, not Pi: a further use of the product Pi
+          // would keep the compiler from contracting the subtractions above
+          // into fused multiply-adds and change the rates' rounding.
+          visc_power += mass[b] * Pi_raw * ((Correct && all) ? ux * sx + uy * sy + uz * sz : F * vdotx) * sw;
         }
         const double mb = mass[b];
-        ax += mb * (Txx * gx + Txy * gy + Txz * gz);
-        ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
-        az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
+        if (Correct && all) {
+          // m_b (sigma_a/rho_a^2 C_a + sigma_b/rho_b^2 C_b) grad W - m_b Pi (C_a + C_b)/2 grad W,
+          // the artificial stress with each particle's own C as its stress.
+          const double Pis = Pi_raw * sw;  // Pi, from its factors (above)
+          double Ax = Pa0 * gax + Pa1 * gay + Pa2 * gaz + P0[b] * gbx + P1[b] * gby + P2[b] * gbz - Pis * sx;
+          double Ay = Pa1 * gax + Pa3 * gay + Pa4 * gaz + P1[b] * gbx + P3[b] * gby + P4[b] * gbz - Pis * sy;
+          double Az = Pa2 * gax + Pa4 * gay + Pa5 * gaz + P2[b] * gbx + P4[b] * gby + P5[b] * gbz - Pis * sz;
+          if (ArtificialStress) {
+            const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
+            Ax += fn * (Ra[XX] * gax + Ra[XY] * gay + Ra[XZ] * gaz + s.R[XX][b] * gbx + s.R[XY][b] * gby + s.R[XZ][b] * gbz);
+            Ay += fn * (Ra[XY] * gax + Ra[YY] * gay + Ra[YZ] * gaz + s.R[XY][b] * gbx + s.R[YY][b] * gby + s.R[YZ][b] * gbz);
+            Az += fn * (Ra[XZ] * gax + Ra[YZ] * gay + Ra[ZZ] * gaz + s.R[XZ][b] * gbx + s.R[YZ][b] * gby + s.R[ZZ][b] * gbz);
+          }
+          ax += mb * Ax, ay += mb * Ay, az += mb * Az;
+        } else {
+          ax += mb * (Txx * gx + Txy * gy + Txz * gz);
+          ay += mb * (Txy * gx + Tyy * gy + Tyz * gz);
+          az += mb * (Txz * gx + Tyz * gy + Tzz * gz);
+        }
         if (Xsph) {
           const double w = mb / (0.5 * (rho_a + rho[b])) * kernel.value_nonzero(r);
           wx -= w * ux, wy -= w * uy, wz -= w * uz;
@@ -600,7 +700,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     // The next evaluation's factor (lagged switch), from the raw gradient:
     // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
     if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
-    if (Correct) correct_gradient(M0, M1, M2, M3, M4, M5, G);
+    if (Correct && !sp.correct_all) correct_gradient(M0, M1, M2, M3, M4, M5, G);
     out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
     if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,
               out.dpos[2][a] = vza + sp.xsph * wz;

@@ -16,7 +16,7 @@ EN_DOC    := $(DOCS)/outcome/energy
 # (docs/outcome/threshold_candidates.csv): the default 12/13 m/s homogeneous
 # and 15/17 m/s at phi_sigma 0.05, noswitch 21/22 and 16/17 m/s.
 EN_CASES  ?= half_s0_default_v13 half_s0.05_default_v13 half_s0_noswitch_v17 half_s0.05_noswitch_v17 \
-             half_s0_consistent_v13 half_s0.05_consistent_v13 \
+             half_s0_consistent_v13 half_s0.05_consistent_v13 half_s0_group_v17 half_s0.05_group_v17 \
              quarter_s0_default_v16 quarter_s0.05_default_v16 quarter_s0_consistent_v16 quarter_s0.05_consistent_v16
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 

@@ -73,6 +73,12 @@ th_set_yieldmodulus  := --set material.shear_modulus_from=yield
 th_set_nsownweight   := $(TH_NOSWITCH) $(th_set_ownweight)
 th_set_nsgated       := $(TH_NOSWITCH) $(th_set_gated)
 th_set_nsyieldmodulus := $(TH_NOSWITCH) $(th_set_yieldmodulus)
+th_set_gradall       := --set sph.gradient_correction=all
+th_set_nsgradall     := $(TH_NOSWITCH) $(th_set_gradall)
+# The group scene (pipelines/scenes/paper-miluphcuda.toml) as overrides of
+# paper.toml: the four conventions and the viscosity everywhere, alpha 1, beta 2.
+th_set_group := $(TH_NOSWITCH) --set sph.alpha=1 --set sph.beta=2 $(th_set_gated) $(th_set_yieldmodulus) \
+                $(th_set_gradall) $(th_set_ownweight)
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
