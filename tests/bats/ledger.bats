@@ -71,3 +71,26 @@ assert a["work_plastic_compaction"][-1] > 0 and a["work_plastic_shear"][-1] > 0 
 PY
   assert_success
 }
+
+@test "ledger: the energy-consistent formulation closes a plastic dust collision to 1e-3; the default does not" {
+  # The small scene at 10 m/s: compaction, tension, the von Mises limiter and
+  # the viscosity all work. With the strain rate and the continuity weighted
+  # as the momentum equation (m_b/rho_a) the semi-discrete system conserves
+  # energy, and the balance closes to the time integration's error.
+  mkgrid --quiet --config "$SCENES/small.toml" -o in.h5
+  run collide in.h5 -o consistent.h5 --quiet --set run.t_end=0.012 --set sph.strain_rate_weight=\"own\" \
+    --set sph.continuity=\"mass\"
+  assert_success
+  run collide in.h5 -o default.h5 --quiet --set run.t_end=0.012
+  assert_success
+  run $PY - <<'PY'
+import h5py, numpy as np
+c, d = h5py.File("consistent.h5")["log"], h5py.File("default.h5")["log"]
+for k in ("work_plastic_compaction", "work_plastic_tension", "work_plastic_shear", "work_viscosity"):
+    assert c[k][-1] > 0.001 * c["kinetic_energy"][0], k
+assert np.abs(c["energy_error"][:]).max() <= 1e-3, np.abs(c["energy_error"][:]).max()
+assert abs(d["energy_error"][-1]) > 1e-2, d["energy_error"][-1]
+print(f"consistent {np.abs(c['energy_error'][:]).max():.2e}, default {d['energy_error'][-1]:.2e}")
+PY
+  assert_success
+}
