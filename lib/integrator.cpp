@@ -162,6 +162,7 @@ std::vector<CarriedArray<const std::vector<double>>> Integrator::carried() const
 bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
                                  std::size_t n) {
   carried_ = false;
+  ledger_started_ = false;
   if (!ip_.leapfrog) return false;
   const bool lagged = solver_->params().lagged_switch;
   k1_.resize(n, solver_->xsph());
@@ -198,7 +199,9 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   for (auto& c : Sh_) c.resize(n);
   // The ledger: the bulk energy at the start, the first half of the
   // trapezoidal rule of the pressure's and the viscosity's work.
-  solver_->begin_ledger(p, step_ledger_);
+  // (The previous step's commit left its end values, in the particles'
+  // current order, as this step's start.)
+  if (!ledger_started_ || step_ledger_.bulk_before.size() != n) solver_->begin_ledger(p, step_ledger_);
   double viscous_power = serial_sum(k1_.power_viscous), art_power = serial_sum(k1_.power_art_stress);
   // Kick to the half step, drift, and predict y_n + dt k_n for the rates.
 #pragma omp parallel for schedule(static)
@@ -239,6 +242,7 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   viscous_power += serial_sum(k1_.power_viscous);
   art_power += serial_sum(k1_.power_art_stress);
   r.yielded = solver_->commit(p, &step_ledger_);
+  ledger_started_ = true;
   book_step(half * viscous_power, half * art_power);
   carried_ = true;
   r.seconds_update += seconds_since(t0);

@@ -123,6 +123,7 @@ class Integrator {
   std::array<std::vector<double>, 6> Sh_;
   bool carried_ = false;
   StepLedger step_ledger_;
+  bool ledger_started_ = false;  // step_ledger_ holds the start of the next step
   EnergyLedger ledger_;
   std::vector<double> scratch_;
 };

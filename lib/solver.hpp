@@ -19,7 +19,8 @@ class Scene;
 // the step's plastic flow dissipated on each branch, [J]).
 // With the shear energy E_s = S:S g (sph_material.hpp), the start of the step
 // also keeps S:S and g, so that the commit can book the change of g at fixed
-// S, by the trapezoidal rule in S:S.
+// S, by the trapezoidal rule in S:S. The commit writes the end-of-step values
+// into the start arrays, ready for the next step.
 struct StepLedger {
   std::vector<double> bulk_before, shear_square_before, compliance_before;  // at the start
   // Over the step: the pressure's and the deviatoric stress's work [J], and
