@@ -72,6 +72,8 @@ def read_run(path):
         r["n_census"] = len(f["census/time"]) if "time" in f["census"] else 0
         if "energy" in f:  # digests since format_version 2
             r["energy"] = (f["energy/time"][()], f["energy/kinetic_com"][()])
+            if "work_viscosity" in f["energy"]:  # the energy ledger, since format_version 3
+                r["ledger"] = {k: f["energy"][k][()] for k in LEDGER}
     m = re.search(r"_seed(\d+)$", r["name"])
     r["seed"] = int(m.group(1)) if m else int(re.search(r"^seed\s*=\s*(\d+)", toml, re.M).group(1))
     for key, name in (("spacing", "dx"), ("smoothing_length", "h"), ("t_end", "t_end")):
@@ -284,6 +286,32 @@ def energy_table(w, runs):
     w("")
 
 
+LEDGER = ("kinetic_energy", "elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
+          "work_plastic_shear", "work_shear_modulus", "energy_error")
+LEDGER_TIMES = (0.01, 0.02, 0.05, 0.1)  # s, and the end
+
+
+def ledger_table(w, runs):
+    """collide's energy ledger (docs/collide.md) at the census times, in % of
+    E_kin(0), for the runs whose digest has it (format_version 3)."""
+    rs = [r for r in runs if "ledger" in r]
+    if not rs:
+        return
+    w("The energy ledger (docs/collide.md, \"The energy ledger\"): where the impact energy went, in % of E_kin(0) "
+      "(lab frame): kinetic, elastic, the works of the viscosity, of compaction, tension and the von Mises limiter, "
+      "W_g of the state-dependent shear modulus, and the balance's residual.\n")
+    w("| phi_sigma | v0 (m/s) | seed | t (s) | E_kin | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rs:
+        t, L = r["energy"][0], r["ledger"]
+        e0 = L["kinetic_energy"][0]
+        for x in [x for x in LEDGER_TIMES if x < t[-1]] + [t[-1]]:
+            vals = [100 * float(np.interp(x, t, L[k])) / e0 for k in LEDGER[:-1]]
+            vals.append(100 * float(np.interp(x, t, L["energy_error"])))
+            w("| %g | %g | %d | %.3g | %s |" % (r["phi_sigma"], r["v0"], r["seed"], x, " | ".join("%.1f" % v for v in vals)))
+    w("")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="*", default=[], help="run digests (tools/run-digest.py)")
@@ -388,6 +416,7 @@ def main():
             r["n_fragments"], r["outcome"]))
     w("")
     energy_table(w, runs)
+    ledger_table(w, runs)
     if a.res != "full":
         w("**What the resolution means.** These runs are not at the paper's resolution. "
           "With h = 3.75 dx kept, the smoothing length grows with dx, and so does the "

@@ -19,7 +19,9 @@ The digest is the run's fourpop.h5 (its attributes, /populations,
                centre-of-mass frame, E_kin - |P|^2 / (2 M) (J): the
                approach of the bodies, then the motion inside the merged
                body and of the fragments against each other (since
-               format_version 2)
+               format_version 2), and collide's energy ledger where its log
+               has one (elastic_energy, work_*, energy_residual,
+               energy_error: docs/collide.md; since format_version 3)
   /initial     the collide input: phi histogram (counts on phi_edges), and
                the central lattice plane of the target (the paper's Fig. 2):
                along (impact axis), across, phi per particle, dx
@@ -39,7 +41,9 @@ import sys
 import h5py
 import numpy as np
 
-FORMAT, FORMAT_VERSION = "dustsph-run-digest", 2
+FORMAT, FORMAT_VERSION = "dustsph-run-digest", 3
+LEDGER = ("kinetic_energy", "elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
+          "work_plastic_shear", "work_shear_modulus", "work_artificial_stress", "energy_residual", "energy_error")
 PHI_EDGES = np.linspace(0.0, 1.0, 2001)  # bins of 5e-4
 VIEW_PIXELS = 320
 
@@ -177,6 +181,9 @@ def energy_group(out, f):
     momentum = log["momentum"][()]
     write(g, "time", log["time"][()], "s")
     write(g, "kinetic_com", log["kinetic_energy"][()] - (momentum**2).sum(axis=1) / (2 * total_mass), "J")
+    for k in LEDGER:  # collide's energy ledger, where the run has one
+        if k in log:
+            write(g, k, log[k][()], log[k].attrs["units"])
 
 
 def main():
