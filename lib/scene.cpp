@@ -1,7 +1,9 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,11 @@ Value convert(const KeySpec& k, const toml::node& node, const std::string& at) {
   throw wrong_type();
 }
 
+std::string unknown_key(const std::string& name) {
+  std::string near = nearest_key(name);
+  return "unknown key '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?");
+}
+
 // Flattens tables into dotted keys; every leaf must be a known key.
 void flatten(const toml::table& t, const std::string& prefix, const std::string& origin,
              std::vector<std::pair<std::string, const toml::node*>>& out) {
@@ -123,7 +130,7 @@ void flatten(const toml::table& t, const std::string& prefix, const std::string&
       bool is_section = false;
       for (const auto& k : Scene::keys())
         if (std::string(k.name).rfind(full + ".", 0) == 0) is_section = true;
-      if (!is_section) throw Error("unknown key '" + full + "'", where(origin, node.source()));
+      if (!is_section) throw Error(unknown_key(full), where(origin, node.source()));
       flatten(*sub, full, origin, out);
     } else {
       out.emplace_back(full, &node);
@@ -139,13 +146,54 @@ toml::table parse_toml(const std::string& text, const std::string& origin) {
   }
 }
 
+// Levenshtein distance.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
+
+std::string nearest_key(const std::string& name) {
+  // Candidates: every key, and every section (for "[latice]").
+  std::vector<std::string> candidates;
+  for (const auto& k : Scene::keys()) {
+    std::string key = k.name;
+    candidates.push_back(key);
+    std::string section = key.substr(0, key.rfind('.'));
+    if (std::find(candidates.begin(), candidates.end(), section) == candidates.end()) candidates.push_back(section);
+  }
+  const std::string leaf = name.substr(name.rfind('.') + 1);
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    std::size_t d = edit_distance(name, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  // Close enough to be a slip: a few letters, or the same name in another section.
+  if (best_d <= std::max<std::size_t>(2, name.size() / 4)) return best;
+  for (const auto& k : Scene::keys()) {
+    std::string key = k.name;
+    if (name.find('.') != std::string::npos && key.substr(key.rfind('.') + 1) == leaf) return key;
+  }
+  return "";
+}
 
 Scene::Scene() {
   for (const auto& k : keys()) {
     if (std::string(k.default_ref).empty()) {
       toml::table t = parse_toml(std::string("v = ") + k.default_value, "default");
-      values_[k.name] = {convert(k, *t.get("v"), "default"), "default"};
+      values_[k.name] = {convert(k, *t.get("v"), "default"), "default", "default", Source::Default};
     }
   }
 }
@@ -153,25 +201,31 @@ Scene::Scene() {
 const KeySpec& Scene::spec(const std::string& name) {
   for (const auto& k : keys())
     if (name == k.name) return k;
-  throw Error("unknown key '" + name + "'");
+  throw Error(unknown_key(name));
 }
 
-void Scene::assign(const KeySpec& spec, Value v, const std::string& origin) {
-  values_[spec.name] = {std::move(v), origin};
+void Scene::assign(const KeySpec& spec, Value v, const std::string& origin, const std::string& location,
+                   Source source) {
+  values_[spec.name] = {std::move(v), origin, location, source};
 }
 
 void Scene::merge_file(const std::string& path) {
   std::error_code ec;
   // A directory opens as an empty stream: it would read as an empty scene.
   if (std::filesystem::is_directory(path, ec)) throw Error("is a directory, not a scene file", path);
+  if (std::filesystem::status(path, ec).type() == std::filesystem::file_type::not_found)
+    throw Error("no such scene file", path);
   std::ifstream in(path);
-  if (!in) throw Error("cannot read scene file", path);
+  if (!in) {
+    const int err = errno;
+    throw Error(std::string("cannot read scene file: ") + (err ? std::strerror(err) : "unknown reason"), path);
+  }
   std::stringstream ss;
   ss << in.rdbuf();
   merge_text(ss.str(), path);
 }
 
-void Scene::merge_text(const std::string& text, const std::string& origin) {
+void Scene::merge_text(const std::string& text, const std::string& origin, Source source) {
   toml::table t = parse_toml(text, origin);
   std::vector<std::pair<std::string, const toml::node*>> leaves;
   flatten(t, "", origin, leaves);
@@ -180,8 +234,8 @@ void Scene::merge_text(const std::string& text, const std::string& origin) {
     const KeySpec* k = nullptr;
     for (const auto& s : keys())
       if (name == s.name) k = &s;
-    if (!k) throw Error("unknown key '" + name + "'", at);
-    assign(*k, convert(*k, *node, at), origin);
+    if (!k) throw Error(unknown_key(name), at);
+    assign(*k, convert(*k, *node, at), origin, at, source);
   }
 }
 
@@ -193,7 +247,7 @@ void Scene::set(const std::string& assignment) {
   const KeySpec* k = nullptr;
   for (const auto& s : keys())
     if (name == s.name) k = &s;
-  if (!k) throw Error("unknown key '" + name + "'", "--set");
+  if (!k) throw Error(unknown_key(name), "--set");
   // Strings may be given bare: --set material.model=elastic.
   if (k->type == KeyType::String && (value.empty() || value[0] != '"')) {
     std::ostringstream quoted;
@@ -206,7 +260,7 @@ void Scene::set(const std::string& assignment) {
   } catch (const toml::parse_error&) {
     throw Error("key '" + name + "' must be " + type_name(k->type) + ", got '" + value + "'", "--set");
   }
-  assign(*k, convert(*k, *t.get("v"), "--set"), "--set");
+  assign(*k, convert(*k, *t.get("v"), "--set"), "--set", "--set", Source::Set);
 }
 
 const Value& Scene::get(const std::string& key, KeyType type) const {
@@ -241,6 +295,25 @@ const std::string& Scene::origin(const std::string& key) const {
   static const std::string def = "default";
   auto it = values_.find(key);
   return it == values_.end() ? def : it->second.origin;
+}
+
+const std::string& Scene::location(const std::string& key) const {
+  static const std::string def = "default";
+  auto it = values_.find(key);
+  return it == values_.end() ? def : it->second.location;
+}
+
+Source Scene::source(const std::string& key) const {
+  auto it = values_.find(key);
+  return it == values_.end() ? Source::Default : it->second.source;
+}
+
+std::string Scene::location_of(const std::vector<std::string>& keys) const {
+  std::string at = "default";
+  Source best = Source::Default;
+  for (const auto& k : keys)
+    if (source(k) > best) best = source(k), at = location(k);
+  return at;
 }
 
 std::string Scene::literal(const std::string& key) const {

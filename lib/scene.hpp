@@ -29,6 +29,13 @@ struct KeySpec {
 
 using Value = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
 
+// Where a value came from, lowest precedence first.
+enum class Source { Default, Stored, Config, Set };
+
+// The known key (or, for a section, the known section) nearest to `name`,
+// or "" when none is close: the "did you mean" of an unknown key.
+std::string nearest_key(const std::string& name);
+
 class Scene {
  public:
   Scene();  // every key at its default
@@ -38,7 +45,7 @@ class Scene {
 
   // Merge a TOML document; `origin` names it in errors (a path, "input file").
   void merge_file(const std::string& path);
-  void merge_text(const std::string& text, const std::string& origin);
+  void merge_text(const std::string& text, const std::string& origin, Source source = Source::Config);
   // One `key=value` override from the command line.
   void set(const std::string& assignment);
 
@@ -49,6 +56,13 @@ class Scene {
   const std::vector<double>& reals(const std::string& key) const;
   bool is_default(const std::string& key) const;
   const std::string& origin(const std::string& key) const;
+  // Where the value was set: "file:line", "--set", "INPUT:/parameters".
+  const std::string& location(const std::string& key) const;
+  Source source(const std::string& key) const;
+  // For an error that involves several keys: the location of the one set
+  // last in precedence (a --set before the scene file before the stored
+  // parameters), where a change is likeliest to have been made.
+  std::string location_of(const std::vector<std::string>& keys) const;
 
   // Effective parameters, every key, as TOML text (round-trips via merge_text).
   std::string to_toml() const;
@@ -58,10 +72,12 @@ class Scene {
  private:
   struct Entry {
     Value value;
-    std::string origin;  // "default", a file name or "--set"
+    std::string origin;    // "default", a file name or "--set"
+    std::string location;  // origin with the line: "file:line"
+    Source source = Source::Default;
   };
   const Value& get(const std::string& key, KeyType type) const;
-  void assign(const KeySpec& spec, Value v, const std::string& origin);
+  void assign(const KeySpec& spec, Value v, const std::string& origin, const std::string& location, Source source);
   std::map<std::string, Entry> values_;
 };
 

@@ -69,7 +69,7 @@ load clean_failure
 
 @test "mkgrid: a missing scene file" {
   run --separate-stderr mkgrid --config nothere.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "cannot read scene file (nothere.toml)"
+  assert_clean_failure 1 mkgrid out.h5 "no such scene file (nothere.toml)"
 }
 
 @test "mkgrid: an unreadable scene file (a directory)" {
@@ -89,12 +89,12 @@ load clean_failure
 @test "mkgrid: an unknown key, and a key in an unknown section" {
   printf '[lattice]\nspacin = 2e-3\n' > a.toml
   run --separate-stderr mkgrid --config a.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin' (a.toml:2)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin'; did you mean 'lattice.spacing'? (a.toml:2)"
   printf '[latice]\nspacing = 2e-3\n' > b.toml
   run --separate-stderr mkgrid --config b.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'latice' (b.toml:1)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'latice'; did you mean 'lattice'? (b.toml:1)"
   run --separate-stderr mkgrid --set lattice.spacin=2e-3 -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin' (--set)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin'; did you mean 'lattice.spacing'? (--set)"
 }
 
 @test "mkgrid: a duplicate key names the file" {

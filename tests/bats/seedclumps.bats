@@ -185,10 +185,10 @@ check_bad() {  # check_bad FILE MESSAGE
 
 @test "seedclumps: an unknown scene key" {
   run --separate-stderr seedclumps "$DATA/tiny.h5" -o out.h5 --set clumps.sigmaa=0.01
-  assert_clean_failure 1 seedclumps out.h5 "unknown key 'clumps.sigmaa' (--set)"
+  assert_clean_failure 1 seedclumps out.h5 "unknown key 'clumps.sigmaa'; did you mean 'clumps.sigma'? (--set)"
   printf '[clump]\nsigma = 0.02\n' > u.toml
   run --separate-stderr seedclumps "$DATA/tiny.h5" -o out.h5 --config u.toml
-  assert_clean_failure 1 seedclumps out.h5 "unknown key 'clump' (u.toml:1)"
+  assert_clean_failure 1 seedclumps out.h5 "unknown key 'clump'; did you mean 'clumps'? (u.toml:1)"
 }
 
 @test "seedclumps: an unknown policy" {

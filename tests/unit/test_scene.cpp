@@ -96,7 +96,7 @@ TEST(Scene, DuplicateKeyInFileNamesTheFile) {
 
 TEST(Scene, MissingFileIsAnError) {
   Scene s;
-  expect_error([&] { s.merge_file(testing::TempDir() + "no-such-scene.toml"); }, "cannot read scene file",
+  expect_error([&] { s.merge_file(testing::TempDir() + "no-such-scene.toml"); }, "no such scene file",
                "no-such-scene.toml");
   // A directory opens as an empty stream; it must not read as an empty scene.
   expect_error([&] { s.merge_file(testing::TempDir()); }, "is a directory", testing::TempDir());
