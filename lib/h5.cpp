@@ -1,5 +1,7 @@
 #include "h5.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -39,7 +41,14 @@ Handle open_read(const std::string& path) {
   silence_errors();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error("is a directory, not a particle file", path);
-  if (!std::ifstream(path)) throw Error("cannot read file", path);
+  // No such file, or one that cannot be read (permission denied, ...).
+  if (std::filesystem::status(path, ec).type() == std::filesystem::file_type::not_found)
+    throw Error("no such file", path);
+  if (!std::ifstream(path)) {
+    // The reason the system gives: permission denied, an I/O error, ...
+    const int err = errno;
+    throw Error(std::string("cannot read file: ") + (err ? std::strerror(err) : "unknown reason"), path);
+  }
   if (!is_hdf5(path)) throw Error("not an HDF5 file", path);
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!f.valid()) throw Error("cannot open HDF5 file", path);

@@ -30,16 +30,31 @@ void require_shape(hid_t f, const std::string& name, hsize_t n, hsize_t cols, co
   }
 }
 
-void require_finite(const std::vector<double>& v, const std::string& name, const std::string& file) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      throw Error("dataset " + name + " holds a non-finite value at element " + std::to_string(i), file);
+// Where element i of an N x cols dataset sits: the particle's row, its id
+// and, for a vector or tensor, the component (file order, docs/file-format.md).
+std::string element_at(std::size_t i, std::size_t cols, const std::vector<std::uint64_t>& ids) {
+  static const char* vec[] = {"x", "y", "z"};
+  static const char* ten[] = {"xx", "xy", "xz", "yy", "yz", "zz"};
+  const std::size_t row = i / cols, col = i % cols;
+  std::string at = row < ids.size() ? "particle id " + std::to_string(ids[row]) + " (row " + std::to_string(row) + ")"
+                                    : "row " + std::to_string(row);
+  if (cols == 3) at += ", component " + std::string(vec[col]);
+  if (cols == 6) at += ", component " + std::string(ten[col]);
+  return at;
 }
 
-void require_positive(const std::vector<double>& v, const std::string& name, const std::string& file) {
+void require_finite(const std::vector<double>& v, const std::string& name, const std::string& file,
+                    const std::vector<std::uint64_t>& ids, std::size_t cols = 1) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw Error("dataset " + name + " holds a non-finite value for " + element_at(i, cols, ids), file);
+}
+
+void require_positive(const std::vector<double>& v, const std::string& name, const std::string& file,
+                      const std::vector<std::uint64_t>& ids) {
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!(v[i] > 0))
-      throw Error("dataset " + name + " holds a non-positive value at element " + std::to_string(i), file);
+      throw Error("dataset " + name + " holds a non-positive value for " + element_at(i, 1, ids), file);
 }
 
 // Splits an N x k row-major array into k component arrays.
@@ -182,22 +197,22 @@ ParticleFile read_particle_file(const std::string& path) {
   h5::read(f, "/particles/id", p.id, path);
   h5::read(f, "/particles/body", p.body, path);
   h5::read(f, "/particles/position", flat, path);
-  require_finite(flat, "/particles/position", path);
+  require_finite(flat, "/particles/position", path, p.id, 3);
   split(flat, p.pos, n);
   h5::read(f, "/particles/velocity", flat, path);
-  require_finite(flat, "/particles/velocity", path);
+  require_finite(flat, "/particles/velocity", path, p.id, 3);
   split(flat, p.vel, n);
   h5::read(f, "/particles/mass", p.mass, path);
-  require_finite(p.mass, "/particles/mass", path);
-  require_positive(p.mass, "/particles/mass", path);
+  require_finite(p.mass, "/particles/mass", path, p.id);
+  require_positive(p.mass, "/particles/mass", path, p.id);
   h5::read(f, "/particles/density", p.density, path);
-  require_finite(p.density, "/particles/density", path);
-  require_positive(p.density, "/particles/density", path);
+  require_finite(p.density, "/particles/density", path, p.id);
+  require_positive(p.density, "/particles/density", path, p.id);
   h5::read(f, "/particles/reference_filling_factor", p.phi0, path);
-  require_finite(p.phi0, "/particles/reference_filling_factor", path);
-  require_positive(p.phi0, "/particles/reference_filling_factor", path);
+  require_finite(p.phi0, "/particles/reference_filling_factor", path, p.id);
+  require_positive(p.phi0, "/particles/reference_filling_factor", path, p.id);
   h5::read(f, "/particles/deviatoric_stress", flat, path);
-  require_finite(flat, "/particles/deviatoric_stress", path);
+  require_finite(flat, "/particles/deviatoric_stress", path, p.id, 6);
   split(flat, p.stress, n);
   h5::read(f, "/particles/clump", p.clump, path);
   if (h5::exists(f, "/particles/fragment")) {

@@ -114,7 +114,7 @@ PY
 
 @test "bad input: missing file, not HDF5, missing dataset, NaN" {
   run --separate-stderr collide nothere.h5 -o out.h5
-  assert_clean_failure 1 collide out.h5 "cannot read"
+  assert_clean_failure 1 collide out.h5 "no such file"
   run --separate-stderr collide "$DATA/not_hdf5.h5" -o out.h5
   assert_clean_failure 1 collide out.h5 "not an HDF5 file"
   run --separate-stderr collide "$DATA/missing_mass.h5" -o out.h5

@@ -135,7 +135,7 @@ PY
 
 @test "fof: a missing input file" {
   run --separate-stderr fof nothing.h5 -o out.h5
-  assert_clean_failure 1 fof out.h5 "cannot read file (nothing.h5)"
+  assert_clean_failure 1 fof out.h5 "no such file (nothing.h5)"
 }
 
 check_bad() {

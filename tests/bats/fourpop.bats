@@ -141,7 +141,7 @@ PY
 
 @test "fourpop: a missing input file" {
   run --separate-stderr fourpop nothing.h5 -o out.h5
-  assert_clean_failure 1 fourpop out.h5 "cannot read file (nothing.h5)"
+  assert_clean_failure 1 fourpop out.h5 "no such file (nothing.h5)"
 }
 
 @test "fourpop: not an HDF5 file" {

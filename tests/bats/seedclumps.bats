@@ -119,7 +119,7 @@ h5check() {
 
 @test "seedclumps: a missing input file" {
   run --separate-stderr seedclumps nothere.h5 -o out.h5
-  assert_clean_failure 1 seedclumps out.h5 "cannot read file (nothere.h5)"
+  assert_clean_failure 1 seedclumps out.h5 "no such file (nothere.h5)"
 }
 
 @test "seedclumps: an unreadable input (a directory)" {
@@ -135,7 +135,7 @@ h5check() {
   cp "$DATA/tiny.h5" locked.h5
   chmod 000 locked.h5
   run --separate-stderr seedclumps locked.h5 -o out.h5
-  assert_clean_failure 1 seedclumps out.h5 "cannot read file (locked.h5)"
+  assert_clean_failure 1 seedclumps out.h5 "cannot read file: Permission denied (locked.h5)"
 }
 
 check_bad() {  # check_bad FILE MESSAGE
@@ -152,17 +152,17 @@ check_bad() {  # check_bad FILE MESSAGE
   check_bad wrong_shape.h5 "dataset /particles/velocity has shape 52 x 2, expected 52 x 3"
 }
 @test "seedclumps: a NaN value" {
-  check_bad nan_position.h5 "dataset /particles/position holds a non-finite value at element 7"
+  check_bad nan_position.h5 "dataset /particles/position holds a non-finite value for particle id 2 (row 2), component y"
 }
 @test "seedclumps: an inf value" {
-  check_bad inf_velocity.h5 "dataset /particles/velocity holds a non-finite value at element 4"
+  check_bad inf_velocity.h5 "dataset /particles/velocity holds a non-finite value for particle id 1 (row 1), component y"
 }
 @test "seedclumps: zero particles" { check_bad zero_particles.h5 "the file holds no particles (N = 0)"; }
 @test "seedclumps: a negative mass" {
-  check_bad negative_mass.h5 "dataset /particles/mass holds a non-positive value at element 3"
+  check_bad negative_mass.h5 "dataset /particles/mass holds a non-positive value for particle id 3 (row 3)"
 }
 @test "seedclumps: a zero density" {
-  check_bad zero_density.h5 "dataset /particles/density holds a non-positive value at element 0"
+  check_bad zero_density.h5 "dataset /particles/density holds a non-positive value for particle id 0 (row 0)"
 }
 @test "seedclumps: duplicate ids" { check_bad duplicate_ids.h5 "dataset /particles/id holds duplicate ids"; }
 

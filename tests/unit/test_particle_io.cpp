@@ -179,21 +179,21 @@ TEST(ParticleIo, WrongShape) {
 TEST(ParticleIo, NonFiniteValues) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   std::string path = broken("nan.h5", [&](hid_t f) { overwrite(f, "/particles/density", {1, 1, 1, nan, 1, 1, 1}); });
-  expect_read_error(path, "dataset /particles/density holds a non-finite value at element 3");
+  expect_read_error(path, "dataset /particles/density holds a non-finite value for particle id 1009 (row 3)");
   path = broken("inf.h5", [&](hid_t f) {
     remove_link(f, "/particles/position");
     std::vector<double> v(21, 0.0);
     v[20] = -inf;
     h5::write(f, "/particles/position", v.data(), {7, 3}, "m");
   });
-  expect_read_error(path, "dataset /particles/position holds a non-finite value at element 20");
+  expect_read_error(path, "dataset /particles/position holds a non-finite value for particle id 1018 (row 6), component z");
 }
 
 TEST(ParticleIo, NonPositiveMassOrDensity) {
   std::string path = broken("negmass.h5", [](hid_t f) { overwrite(f, "/particles/mass", {1, 1, -1e-5, 1, 1, 1, 1}); });
-  expect_read_error(path, "dataset /particles/mass holds a non-positive value at element 2");
+  expect_read_error(path, "dataset /particles/mass holds a non-positive value for particle id 1006 (row 2)");
   path = broken("zerodens.h5", [](hid_t f) { overwrite(f, "/particles/density", {1, 1, 1, 1, 1, 1, 0}); });
-  expect_read_error(path, "dataset /particles/density holds a non-positive value at element 6");
+  expect_read_error(path, "dataset /particles/density holds a non-positive value for particle id 1018 (row 6)");
   path = broken("zerophi0.h5",
                 [](hid_t f) { overwrite(f, "/particles/reference_filling_factor", {0, 1, 1, 1, 1, 1, 1}); });
   expect_read_error(path, "reference_filling_factor holds a non-positive value");
@@ -234,7 +234,7 @@ TEST(ParticleIo, NotHdf5OrMissing) {
   std::string path = temp("text.h5");
   std::ofstream(path) << "this is not HDF5\n";
   expect_read_error(path, "not an HDF5 file");
-  expect_read_error(temp("absent.h5"), "cannot read file");
+  expect_read_error(temp("absent.h5"), "no such file");
   std::string dir = temp("adir.h5");
   fs::create_directory(dir);
   expect_read_error(dir, "is a directory");
