@@ -26,6 +26,8 @@ void write_fourpop_file(const std::string& path, const FourpopResult& r) {
     h5::set_attr(f, "source", r.source);
     h5::set_attr(f, "time", r.time);
     h5::set_attr(f, "step", r.step);
+    h5::set_attr(f, "state", r.state);
+    h5::set_attr(f, "t_end", r.t_end);
     h5::set_attr(f, "n_particles", r.n_particles);
     h5::set_attr(f, "n_fragments", r.n_fragments);
     h5::set_attr(f, "units",

@@ -21,6 +21,8 @@ struct FourpopResult {
   std::int64_t n_particles = 0, n_fragments = 0;
   double phi_sigma = 0;      // clumps.sigma
   double v0 = 0;             // projectile.velocity [m/s]
+  std::string state;         // initial, intermediate or final (stages.hpp)
+  double t_end = 0;          // run.t_end of the data [s]
   CollisionMasses masses;
   FourPopulations populations;
   PowerLawFit fit;

@@ -1,5 +1,6 @@
 #include "lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -79,7 +80,7 @@ Particles build_bodies(const Scene& scene) {
     if (size < dx)
       throw Error("key '" + key + "' (" + std::to_string(size) + " m) is smaller than lattice.spacing (" +
                       std::to_string(dx) + " m)",
-                  scene.origin(key) == "default" ? scene.origin("lattice.spacing") : scene.origin(key));
+                  scene.location_of({key, "lattice.spacing"}));
   };
 
   Particles p;
@@ -93,7 +94,7 @@ Particles build_bodies(const Scene& scene) {
       smaller_than_spacing("projectile.radius", rp);
       if (b >= rt + rp)
         throw Error("projectile.impact_parameter must be below target.radius + projectile.radius (a miss)",
-                    scene.origin("projectile.impact_parameter"));
+                    scene.location_of({"projectile.impact_parameter", "target.radius", "projectile.radius"}));
       // Surfaces start gap*h apart along x at the closest approach line;
       // with an offset b the centres are placed so the bodies still clear.
       const double gap = scene.real("projectile.gap") * h;
@@ -106,15 +107,16 @@ Particles build_bodies(const Scene& scene) {
   } else if (geometry == "box") {
     const auto& size = scene.reals("box.size");
     const auto& v = scene.reals("box.velocity");
-    if (size.size() != 3) throw Error("key 'box.size' must have 3 elements", scene.origin("box.size"));
-    if (v.size() != 3) throw Error("key 'box.velocity' must have 3 elements", scene.origin("box.velocity"));
+    if (size.size() != 3) throw Error("key 'box.size' must have 3 elements", scene.location("box.size"));
+    if (v.size() != 3) throw Error("key 'box.velocity' must have 3 elements", scene.location("box.velocity"));
     for (double L : size) smaller_than_spacing("box.size", L);
     s.velocity = {v[0], v[1], v[2]};
     add_box(p, {0, 0, 0}, {size[0], size[1], size[2]}, dx, s);
     const double piston = scene.real("box.piston_speed");
     if (piston > 0) {
       // Layers one smoothing length thick at either end in x become pistons.
-      if (!(size[0] > 2 * h)) throw Error("box.size[0] must exceed two smoothing lengths for pistons", scene.origin("box.size"));
+      if (!(size[0] > 2 * h)) throw Error("box.size[0] must exceed two smoothing lengths for pistons",
+                                   scene.location_of({"box.size", "sph.smoothing_length", "box.piston_speed"}));
       for (std::size_t a = 0; a < p.size(); ++a) {
         if (p.pos[0][a] > 0.5 * size[0] - h) p.body[a] = 2, p.vel[0][a] = -piston, p.vel[1][a] = p.vel[2][a] = 0;
         else if (p.pos[0][a] < -0.5 * size[0] + h) p.body[a] = 3, p.vel[0][a] = p.vel[1][a] = p.vel[2][a] = 0;
@@ -123,7 +125,8 @@ Particles build_bodies(const Scene& scene) {
   } else if (geometry == "rings") {
     const double ri = scene.real("rings.inner_radius"), ro = scene.real("rings.outer_radius");
     const double t = scene.real("rings.thickness"), v = scene.real("rings.velocity");
-    if (!(ri < ro)) throw Error("rings.inner_radius must be below rings.outer_radius", scene.origin("rings.inner_radius"));
+    if (!(ri < ro)) throw Error("rings.inner_radius must be below rings.outer_radius",
+                             scene.location_of({"rings.inner_radius", "rings.outer_radius"}));
     smaller_than_spacing("rings.thickness", t);
     smaller_than_spacing("rings.outer_radius", ro - ri);
     const double x = ro + 0.5 * scene.real("projectile.gap") * h;
@@ -142,6 +145,26 @@ Particles build_bodies(const Scene& scene) {
       for (int d = 0; d < 3; ++d) p.vel[d][a] += noise / std::sqrt(3.0) * rng.normal();
   }
   return p;
+}
+
+double estimate_particles(const Scene& scene) {
+  const std::string geometry = scene.string("scene.geometry");
+  const double dx = scene.real("lattice.spacing");
+  const double pi = 3.14159265358979323846;
+  auto ball = [&](double r) { return 4.0 / 3.0 * pi * std::pow(r / dx + 0.5, 3); };
+  if (geometry == "collision") return ball(scene.real("target.radius")) + ball(scene.real("projectile.radius"));
+  if (geometry == "sphere") return ball(scene.real("target.radius"));
+  if (geometry == "box") {
+    double n = 1;
+    for (double L : scene.reals("box.size")) n *= std::round(L / dx) + 1;
+    return n;
+  }
+  if (geometry == "rings") {
+    const double ri = scene.real("rings.inner_radius"), ro = scene.real("rings.outer_radius");
+    return 2 * pi * (std::pow(ro / dx + 0.5, 2) - std::pow(std::max(ri / dx - 0.5, 0.0), 2)) *
+           (scene.real("rings.thickness") / dx + 1);
+  }
+  return 0;
 }
 
 }  // namespace dustsph

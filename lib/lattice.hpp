@@ -30,4 +30,8 @@ std::size_t add_ring(Particles& p, const std::array<double, 3>& centre, double r
 // keys against each other, numbers the ids from 0.
 Particles build_bodies(const Scene& scene);
 
+// The number of particles build_bodies would make, from the bodies' volumes
+// (a few per cent; no allocation), for the size check before the work.
+double estimate_particles(const Scene& scene);
+
 }  // namespace dustsph

@@ -23,7 +23,7 @@ PorousParams PorousParams::from(const Scene& s) {
   p.tensile_a = s.real("material.tensile_a");
   p.tensile_b = s.real("material.tensile_b");
   if (!(p.phi_min + p.epsilon < p.phi_max))
-    throw Error("material.phi_min + material.epsilon must be below material.phi_max", s.origin("material.phi_max"));
+    throw Error("material.phi_min + material.epsilon must be below material.phi_max", s.location_of({"material.phi_min", "material.epsilon", "material.phi_max"}));
   return p;
 }
 

@@ -60,7 +60,7 @@ RunParams RunParams::from(const Scene& s) {
   r.linking_length = s.real("fof.linking_length");
   for (std::size_t i = 1; i < r.snapshots.size(); ++i)
     if (!(r.snapshots[i] > r.snapshots[i - 1]))
-      throw Error("run.snapshots must be increasing", s.origin("run.snapshots"));
+      throw Error("run.snapshots must be increasing", s.location("run.snapshots"));
   return r;
 }
 
@@ -166,16 +166,21 @@ RunState Simulation::run() {
     if (rp_.max_steps > 0 && steps_here++ == rp_.max_steps) {
       state_.wall_seconds = omp_get_wtime() - wall0;
       checkpoint();
-      throw Error("stopped after run.max_steps = " + std::to_string(rp_.max_steps) + " steps at t = " +
-                      std::to_string(pf_.time) + " s; checkpoint written, rerun with --resume to continue",
-                  checkpoint_path(output_));
+      throw PlannedStop("run.max_steps = " + std::to_string(rp_.max_steps) + " steps done, at t = " +
+                            std::to_string(pf_.time) + " s of run.t_end = " + std::to_string(rp_.t_end) +
+                            " s (step " + std::to_string(pf_.step) +
+                            "); checkpoint written, rerun with --resume to continue",
+                        checkpoint_path(output_));
     }
     if (g_signal) {
       state_.wall_seconds = omp_get_wtime() - wall0;
       checkpoint();
-      throw Error("interrupted by signal " + std::to_string(int(g_signal)) + " at t = " + std::to_string(pf_.time) +
-                      " s; checkpoint written, rerun with --resume to continue",
-                  checkpoint_path(output_));
+      const int sig = int(g_signal);
+      throw Interrupted(sig,
+                        std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " + std::to_string(pf_.time) +
+                            " s of run.t_end = " + std::to_string(rp_.t_end) + " s (step " +
+                            std::to_string(pf_.step) + "); checkpoint written, rerun with --resume to continue",
+                        checkpoint_path(output_));
     }
     double target = rp_.t_end;
     bool to_snapshot = false;

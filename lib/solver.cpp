@@ -93,9 +93,9 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
     throw Error("sph.av_switch = \"balsara_lagged\" (the default) needs integrator.scheme = \"leapfrog\"; with "
                 "integrator.scheme = \"" + scene.string("integrator.scheme") +
                     "\" set sph.av_switch = \"balsara\" (the switch's own pass) or \"none\"",
-                scene.origin("sph.av_switch"));
+                scene.location_of({"sph.av_switch", "integrator.scheme"}));
   if (sp.art_eps > 0 && !(dx < sp.h))
-    throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.origin("sph.artificial_stress"));
+    throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.location_of({"sph.artificial_stress", "sph.smoothing_length"}));
   const std::string model = scene.string("material.model");
   if (model == "elastic") {
     ElasticParams e = ElasticParams::from(scene);

@@ -1,8 +1,11 @@
 #include "tool.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -10,6 +13,7 @@
 #include <set>
 
 #include "error.hpp"
+#include "stages.hpp"
 
 #ifndef DUSTSPH_VERSION
 #define DUSTSPH_VERSION "unknown"
@@ -27,9 +31,33 @@ std::string utc_now() {
 }
 
 namespace {
+
+// What a signal outside collide's time loop does: the temporary files of
+// the output go, a line says so, the exit status is 128 + the signal. Only
+// async-signal-safe calls; the strings are prepared before the work.
+char g_tool_name[64] = "tool";
+char g_tmp_paths[2][4096] = {"", ""};
+char g_output[4096] = "";
+extern "C" void on_signal_exit(int sig) {
+  for (auto& p : g_tmp_paths)
+    if (p[0]) ::unlink(p);
+  auto say = [](const char* s) { ssize_t r = ::write(2, s, std::strlen(s)); (void)r; };
+  say(g_tool_name);
+  say(sig == SIGINT ? ": interrupted by SIGINT" : ": interrupted by SIGTERM");
+  say("; no output written");
+  if (g_output[0]) say(" ("), say(g_output), say(")");
+  say("\n");
+  ::_exit(128 + sig);
+}
+
+void copy_into(char* dst, std::size_t n, const std::string& src) {
+  std::snprintf(dst, n, "%s", src.c_str());
+}
+
 // The key table as Markdown, for docs/scenes.md.
 void print_keys() {
-  std::cout << "| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n";
+  std::cout << "| key | type | default | range | unit | set by | read by | meaning |\n"
+               "|---|---|---|---|---|---|---|---|\n";
   Scene defaults;
   for (const auto& k : Scene::keys()) {
     const char* type = k.type == KeyType::Real ? "real" : k.type == KeyType::Integer ? "integer"
@@ -50,7 +78,7 @@ void print_keys() {
         if (c == '|') c = ',';
     }
     std::cout << "| `" << k.name << "` | " << type << " | `" << def << "` | " << range << " | " << k.unit << " | "
-              << k.doc << " |\n";
+              << key_owner(k.name) << " | " << key_readers(k.name) << " | " << k.doc << " |\n";
   }
 }
 }  // namespace
@@ -88,9 +116,29 @@ int Tool::run(int argc, char** argv, const std::function<void(Tool&)>& body) {
     std::cerr << name_ << ": error: " << e.what() << " (usage: see " << name_ << " --help)\n";
     return 2;
   }
+  copy_into(g_tool_name, sizeof g_tool_name, name_);
+  if (!output_.empty()) {
+    // The temporary names of write_atomically (particle_io.cpp).
+    const std::string suffix = ".tmp-" + std::to_string(::getpid());
+    copy_into(g_output, sizeof g_output, output_);
+    copy_into(g_tmp_paths[0], sizeof g_tmp_paths[0], output_ + suffix);
+    copy_into(g_tmp_paths[1], sizeof g_tmp_paths[1], xdmf_path(output_) + suffix);
+  }
+  std::signal(SIGINT, on_signal_exit);
+  std::signal(SIGTERM, on_signal_exit);
   try {
     body(*this);
     return 0;
+  } catch (const PlannedStop& e) {
+    std::cerr << name_ << ": stopped: " << e.what();
+    if (!e.where().empty()) std::cerr << " (" << e.where() << ")";
+    std::cerr << "\n";
+    return 0;
+  } catch (const Interrupted& e) {
+    std::cerr << name_ << ": interrupted: " << e.what();
+    if (!e.where().empty()) std::cerr << " (" << e.where() << ")";
+    std::cerr << "\n";
+    return 128 + e.signal();
   } catch (const UsageError& e) {
     std::cerr << name_ << ": error: " << e.what() << " (" << (e.where().empty() ? "usage" : e.where()) << ")\n";
     return 2;
@@ -106,9 +154,14 @@ int Tool::run(int argc, char** argv, const std::function<void(Tool&)>& body) {
   return 1;
 }
 
-Scene Tool::scene(const std::string& stored) const {
+Scene Tool::stored_scene(const std::string& stored) const {
   Scene s;
-  if (!stored.empty()) s.merge_text(stored, input_.empty() ? "input file" : input_ + ":/parameters");
+  if (!stored.empty()) s.merge_text(stored, input_.empty() ? "input file" : input_ + ":/parameters", Source::Stored);
+  return s;
+}
+
+Scene Tool::scene(const std::string& stored) const {
+  Scene s = stored_scene(stored);
   if (!config_.empty()) s.merge_file(config_);
   std::set<std::string> seen;
   for (const auto& a : sets_) {
@@ -116,6 +169,7 @@ Scene Tool::scene(const std::string& stored) const {
     if (!seen.insert(key).second) throw UsageError("key '" + key + "' is set twice", "--set");
     s.set(a);
   }
+  if (input_kind_ == Input::One && !stored.empty()) check_owned_keys(s, stored_scene(stored), name_, input_);
   return s;
 }
 

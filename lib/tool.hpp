@@ -19,8 +19,9 @@ class Tool {
   Tool(std::string name, std::string summary, Input input);
 
   CLI::App& app() { return app_; }
-  // Parses the command line and runs `body`; returns the exit code:
-  // 0 success, 1 failed run, 2 usage error.
+  // Parses the command line and runs `body`; returns the exit code
+  // (docs/exit-status.md): 0 done (or a planned stop), 1 failed run, 2 usage
+  // error, 128 + the signal for a run interrupted by SIGINT or SIGTERM.
   int run(int argc, char** argv, const std::function<void(Tool&)>& body);
 
   const std::string& name() const { return name_; }
@@ -31,8 +32,11 @@ class Tool {
   const std::string& command_line() const { return command_line_; }
 
   // The effective scene: defaults, then `stored` (the parameters an input
-  // file carries), then --config, then --set.
+  // file carries), then --config, then --set. A key that an earlier stage
+  // owns (stages.hpp) may not be given another value than the stored one.
   Scene scene(const std::string& stored = "") const;
+  // The input's parameters alone (defaults, then `stored`).
+  Scene stored_scene(const std::string& stored) const;
   // Checks -o before the work starts (see check_output).
   void check_output_path() const;
   // The provenance record of this run, ending now.

@@ -14,6 +14,7 @@
 #include "run.hpp"
 #include "scene.hpp"
 #include "solver.hpp"
+#include "stages.hpp"
 #include "tool.hpp"
 
 using namespace dustsph;
@@ -79,6 +80,41 @@ std::string trajectory_parameters(const std::string& toml) {
   return out;
 }
 
+// The keys whose values differ between two parameter texts, as
+// "key (checkpoint value, this run's value)"; empty when a text does not
+// read as a scene of this build.
+std::string differing_keys(const std::string& checkpoint, const std::string& now) {
+  Scene a, b;
+  try {
+    a.merge_text(checkpoint, "checkpoint", Source::Stored);
+    b.merge_text(now, "this run", Source::Stored);
+  } catch (const Error&) {
+    return "";
+  }
+  std::string out;
+  int n = 0;
+  for (const auto& k : Scene::keys()) {
+    const std::string name = k.name;
+    if (name == "run.max_steps" || name == "run.checkpoint_interval") continue;
+    if (a.literal(name) == b.literal(name)) continue;
+    if (n++ < 8) out += (out.empty() ? "" : ", ") + name + " (" + a.literal(name) + " there, " + b.literal(name) + " now)";
+  }
+  if (n > 8) out += " and " + std::to_string(n - 8) + " more";
+  return out;
+}
+
+// The simulated time and step of a checkpoint, from its root attributes.
+std::string checkpoint_when(const std::string& path) {
+  try {
+    h5::Handle f = h5::open_read(path);
+    std::ostringstream s;
+    s << "t = " << h5::get_attr_double(f, "time", path) << " s, step " << h5::get_attr_int(f, "step", path);
+    return s.str();
+  } catch (const Error&) {
+    return "unreadable";
+  }
+}
+
 // The leapfrog's carried rates in a checkpoint (/integrator), if any.
 std::vector<std::pair<std::string, std::vector<double>>> read_carried_rates(const std::string& path) {
   std::vector<std::pair<std::string, std::vector<double>>> out;
@@ -102,22 +138,64 @@ int main(int argc, char** argv) {
     ParticleFile pf = read_particle_file(t.input());
     Scene scene = t.scene(pf.parameters);
     t.check_output_path();
+    // The lattice is the file's (its root attribute, also where no
+    // parameters are stored); the checks that involve several keys come
+    // before any work.
+    if (scene.source("lattice.spacing") >= Source::Config && scene.real("lattice.spacing") != pf.lattice_spacing)
+      throw Error("key 'lattice.spacing' describes the particles of " + t.input() +
+                      " and belongs to mkgrid, an earlier stage (the file's lattice_spacing is " +
+                      std::to_string(pf.lattice_spacing) + " m, " + scene.literal("lattice.spacing") +
+                      " asked): collide reads it from the file and cannot change it",
+                  scene.location("lattice.spacing"));
     const double h = scene.real("sph.smoothing_length");
+    check_filling_factors(scene);
+    check_resolution(scene, h, pf.lattice_spacing);
     validate_state(pf.particles, scene, h, t.input());
     RunParams rp = RunParams::from(scene);
     rp.quiet = t.quiet();
     if (pf.time >= rp.t_end)
       throw Error("the input is already at t = " + std::to_string(pf.time) + " s >= run.t_end", t.input());
+    {
+      // Snapshot times beyond the end are never reached: say so.
+      std::ostringstream beyond;
+      int n = 0;
+      for (double ts : rp.snapshots)
+        if (ts > rp.t_end) beyond << (n++ ? ", " : "") << ts;
+      if (n > 0) {
+        std::ostringstream o;
+        o << "run.snapshots " << beyond.str() << " s " << (n > 1 ? "lie" : "lies") << " beyond run.t_end = "
+          << rp.t_end << " s: no snapshot is written there ("
+          << scene.location_of({"run.snapshots", "run.t_end"}) << ")";
+        t.warn(o.str());
+      }
+    }
 
     const std::string parameters = scene.to_toml();
     RunState state;
     state.next_census = pf.time;
     std::vector<std::pair<std::string, std::vector<double>>> carried;
     const std::string ckpt = Simulation::checkpoint_path(t.output());
+    if (!resume && fs::exists(ckpt)) {
+      // A rerun without --resume would start from t = 0 and, at its end,
+      // remove the checkpoint of the interrupted run.
+      if (!t.force())
+        throw Error("a checkpoint of this output exists (" + checkpoint_when(ckpt) +
+                        "): rerun with --resume to go on from it, or with --force to start again from the input",
+                    ckpt);
+      t.info("--force without --resume: removing the checkpoint " + ckpt + " (" + checkpoint_when(ckpt) +
+             ") and starting again from the input");
+      std::error_code ec;
+      fs::remove(ckpt, ec);
+      fs::remove(xdmf_path(ckpt), ec);
+    }
     if (resume && fs::exists(ckpt)) {
       ParticleFile c = read_particle_file(ckpt);
-      if (trajectory_parameters(c.parameters) != trajectory_parameters(parameters))
-        throw Error("the checkpoint was made with other parameters; remove it or rerun with the same scene", ckpt);
+      if (trajectory_parameters(c.parameters) != trajectory_parameters(parameters)) {
+        const std::string keys = differing_keys(c.parameters, parameters);
+        throw Error("the checkpoint was made with other parameters" + (keys.empty() ? "" : ": " + keys) +
+                        "; rerun with the checkpoint's values, or with --force and without --resume to start again",
+                    ckpt);
+      }
       if (c.particles.size() != pf.particles.size())
         throw Error("the checkpoint holds another number of particles than the input", ckpt);
       state = read_run_state(ckpt);

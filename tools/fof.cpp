@@ -8,7 +8,9 @@
 #include "fof.hpp"
 #include "fragment_io.hpp"
 #include "fragments.hpp"
+#include "h5.hpp"
 #include "particle_io.hpp"
+#include "stages.hpp"
 #include "tool.hpp"
 
 using namespace dustsph;
@@ -23,6 +25,11 @@ int main(int argc, char** argv) {
     CatalogueInfo info;
     info.linking_length = scene.real("fof.linking_length");
     info.rho_s = scene.real("material.rho_s");
+    // How far the run got, from the data: a checkpoint is not an outcome.
+    std::vector<std::string> lineage;
+    for (const auto& r : pf.provenance) lineage.push_back(r.tool);
+    const RunStage stage = run_stage(t.input(), pf.time, lineage, scene);
+    if (stage.state == "intermediate") t.warn(stage.describe() + " (" + t.input() + ")");
     double t_read = omp_get_wtime();
 
     Particles& p = pf.particles;
@@ -34,7 +41,13 @@ int main(int argc, char** argv) {
     p.fragment = std::move(fof.fragment);
     pf.parameters = scene.to_toml();
     pf.provenance.push_back(t.provenance());
-    write_particle_file(t.output(), pf, [&](hid_t f) { write_catalogue(f, cat, info); });
+    write_particle_file(t.output(), pf, [&](hid_t f) {
+      write_catalogue(f, cat, info);
+      h5::Handle g = h5::open_group(f, "/fragments", t.output());
+      h5::set_attr(g, "run_state", stage.state);
+      h5::set_attr(g, "stop_reason", stage.stop_reason);
+      h5::set_attr(g, "t_end", stage.t_end);
+    });
     double t_end = omp_get_wtime();
 
     std::int64_t singles = 0;
@@ -45,9 +58,10 @@ int main(int argc, char** argv) {
            std::to_string(t_end - t_cat) + " s, total " + std::to_string(t_end - t_start) + " s, " +
            std::to_string(omp_get_max_threads()) + " threads");
     if (!t.quiet())
-      std::printf("fof: %zu particles, %zu fragments (%lld single particles), largest %lld particles %.5g kg, "
-                  "linking length %.4g m\n",
-                  p.size(), cat.size(), static_cast<long long>(singles), static_cast<long long>(cat.n_particles[0]),
-                  cat.mass[0], info.linking_length);
+      std::printf("fof: %zu particles, %zu %s (%lld single %s), largest %lld particles %.5g kg, "
+                  "linking length %.4g m; %s\n",
+                  p.size(), cat.size(), cat.size() == 1 ? "fragment" : "fragments", static_cast<long long>(singles),
+                  singles == 1 ? "particle" : "particles", static_cast<long long>(cat.n_particles[0]), cat.mass[0],
+                  info.linking_length, stage.describe().c_str());
   });
 }

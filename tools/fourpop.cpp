@@ -11,6 +11,7 @@
 #include "h5.hpp"
 #include "particle_io.hpp"
 #include "power_law_fit.hpp"
+#include "stages.hpp"
 #include "tool.hpp"
 
 using namespace dustsph;
@@ -65,8 +66,15 @@ int main(int argc, char** argv) {
     r.step = pf.step;
     r.n_particles = std::int64_t(pf.particles.size());
     r.n_fragments = std::int64_t(cat.size());
+    // The labels come from the data's own parameters (a --set of them is
+    // refused by Tool::scene: they belong to earlier stages).
     r.phi_sigma = scene.real("clumps.sigma");
     r.v0 = scene.real("projectile.velocity");
+    std::vector<std::string> lineage;
+    for (const auto& p : pf.provenance) lineage.push_back(p.tool);
+    const RunStage stage = run_stage(t.input(), pf.time, lineage, scene);
+    r.state = stage.state;
+    r.t_end = stage.t_end;
     r.masses = body_masses(pf.particles);
     r.populations = split_populations(cat);
     r.fit = fit_power_law(r.populations.power_law_masses);
@@ -77,7 +85,9 @@ int main(int argc, char** argv) {
     write_fourpop_file(t.output(), r);
 
     if (!r.fit.ok) t.warn("power-law fit: " + r.fit.status);
-    t.info("outcome: " + r.outcome.name + " (" + r.outcome.reason + ")");
+    if (stage.state == "intermediate")
+      t.warn("the outcome '" + r.outcome.name + "' is not the run's: " + stage.describe() + " (" + t.input() + ")");
+    t.info("outcome: " + r.outcome.name + " (" + r.outcome.reason + "); " + stage.describe());
     std::cout << format_tables(r);
   });
 }

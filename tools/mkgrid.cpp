@@ -1,18 +1,62 @@
 // mkgrid: target and projectile as lattice spheres (MODEL.md Sect. 5), or
 // the validation geometries (a sphere, a box, two rings).
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 
+#include "error.hpp"
 #include "lattice.hpp"
 #include "particle_io.hpp"
+#include "stages.hpp"
 #include "tool.hpp"
 
 using namespace dustsph;
+
+namespace {
+
+// Peak memory of mkgrid a particle: the particle arrays (140 bytes) with
+// their growth and the flat copies written to the file. collide needs about
+// 640 bytes a particle (docs/performance.md, "Peak memory").
+constexpr double kMkgridBytes = 400, kCollideBytes = 640;
+// Indices of the neighbour search are 32-bit (cell_grid.hpp).
+constexpr double kMaxParticles = 4.0e9;
+
+std::string gb(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / 1e9 << " GB";
+  return s.str();
+}
+
+// Before any allocation: the particles the scene asks for against what
+// this machine can hold.
+void check_size(const Tool& t, const Scene& scene) {
+  const double n = estimate_particles(scene);
+  const double memory = machine_memory_bytes();
+  std::ostringstream what;
+  what.precision(3);
+  what << "the scene gives about " << n << " particles (lattice.spacing = " << scene.real("lattice.spacing")
+       << " m), which need about " << gb(n * kMkgridBytes) << " in mkgrid and " << gb(n * kCollideBytes)
+       << " in collide";
+  const std::string where = scene.location_of({"lattice.spacing", "target.radius", "projectile.radius", "box.size",
+                                               "rings.outer_radius", "rings.thickness", "scene.geometry"});
+  if (n > kMaxParticles)
+    throw Error(what.str() + "; this machine has " + gb(memory) + ", and at most 4e9 particles are possible", where);
+  if (n * kMkgridBytes > memory) throw Error(what.str() + "; this machine has " + gb(memory), where);
+  if (n * kCollideBytes > memory) t.warn(what.str() + "; this machine has " + gb(memory) + ", too little for collide");
+  else if (n > 1e6) t.info(what.str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   Tool tool("mkgrid", "mkgrid: build the bodies of a scene on a simple cubic lattice", Tool::Input::None);
   return tool.run(argc, argv, [](Tool& t) {
     Scene scene = t.scene();
     t.check_output_path();
+    check_filling_factors(scene);
+    check_resolution(scene, scene.real("sph.smoothing_length"), scene.real("lattice.spacing"));
+    check_size(t, scene);
     ParticleFile pf;
     pf.particles = build_bodies(scene);
     pf.smoothing_length = scene.real("sph.smoothing_length");

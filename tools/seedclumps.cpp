@@ -6,6 +6,7 @@
 #include "clumps.hpp"
 #include "error.hpp"
 #include "particle_io.hpp"
+#include "stages.hpp"
 #include "tool.hpp"
 
 using namespace dustsph;
@@ -25,7 +26,10 @@ int main(int argc, char** argv) {
     c.phi_lo = scene.real("material.phi_min");
     c.phi_hi = scene.real("material.phi_max");
     c.rho_s = scene.real("material.rho_s");
-    if (!(c.phi_lo < c.phi_hi)) throw Error("material.phi_min must be below material.phi_max");
+    if (!(c.phi_lo < c.phi_hi))
+      throw Error("material.phi_min must be below material.phi_max (the range of the clumps' filling factors)",
+                  scene.location_of({"material.phi_min", "material.phi_max"}));
+    check_filling_factors(scene);
 
     ClumpReport r = seed_clumps(pf.particles, c);
     const Particles& p = pf.particles;

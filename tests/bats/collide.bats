@@ -44,7 +44,7 @@ PY
   make_input
   collide in.h5 -o whole.h5 --quiet
   run --separate-stderr collide in.h5 -o part.h5 --quiet --set run.max_steps=7
-  assert_failure 1
+  assert_success
   assert_file_exists part.checkpoint.h5
   assert_file_not_exists part.h5
   run collide in.h5 -o part.h5 --quiet --resume
@@ -288,7 +288,7 @@ PY
   run h5diff one.h5 default.h5 /particles
   assert_success
   run --separate-stderr collide in.h5 -o part.h5 --quiet "${LAG[@]}" --set run.max_steps=7
-  assert_failure 1
+  assert_success
   run $PY -c 'import h5py; f = h5py.File("part.checkpoint.h5"); s = f["integrator/av_switch"][:]; assert ((s >= 0) & (s <= 1)).all(), s; print(s.mean())'
   assert_success
   run collide in.h5 -o part.h5 --quiet "${LAG[@]}" --resume

@@ -21,7 +21,7 @@ p, c = f["particles"], f["fragments"]
 frag, body = p["fragment"][:], p["body"][:]
 assert (frag == body).all(), "fragment 0 must be the target, 1 the projectile"
 assert c.attrs["n_fragments"] == 2 and c.attrs["link_rule"] == "distance < linking_length"
-assert abs(c.attrs["linking_length"] - 0.0195) < 1e-15
+assert abs(c.attrs["linking_length"] - 0.021) < 1e-15
 units = {"n_particles": "1", "mass": "kg", "centre_of_mass": "m", "velocity": "m/s",
          "mean_filling_factor": "1", "energy_translational": "J", "energy_rotational": "J",
          "energy_librational": "J"}

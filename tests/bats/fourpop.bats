@@ -9,9 +9,9 @@ bats_require_minimum_version 1.5.0
 # fof output of the clustered set: fragments of 300, 100 (pw: 40, 20, 20,
 # 10, 5, 3, 2, 2) and 136 singles, all 0.0007 kg particles.
 make_fof_clustered() {
-  make_bodies bodies.h5
+  make_bodies bodies.h5 --set clumps.sigma=0.03 --set projectile.velocity=12.5
   make_clustered bodies.h5 clustered.h5
-  fof clustered.h5 -o in.h5 --quiet --set clumps.sigma=0.03 --set projectile.velocity=12.5
+  fof clustered.h5 -o in.h5 --quiet
 }
 
 @test "fourpop: the populations, the fit and the file layout" {

@@ -2,10 +2,11 @@
 
 PY=/usr/bin/python3
 
-# make_bodies OUT: the small scene coarsened to 638 particles (515 + 123),
-# two separated bodies.
+# make_bodies OUT [--set key=value ...]: the small scene coarsened to 638
+# particles (515 + 123), two separated bodies; h = 2.1 dx, just above the
+# 2 dx that gives a particle 30 neighbours or more.
 make_bodies() {
-  mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.01 -o "$1" --quiet
+  mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.01 --set sph.smoothing_length=0.021 -o "$@" --quiet
 }
 
 # make_clustered IN OUT: IN's particles rearranged into lattice blocks of

@@ -55,11 +55,11 @@ load clean_failure
 @test "mkgrid: an existing output needs --force" {
   mkgrid --quiet --config "$SCENES/small.toml" -o out.h5
   before=$(sha256sum out.h5)
-  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.01 -o out.h5
+  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.008 -o out.h5
   [ "$status" -eq 1 ]
   [[ "$stderr" == "mkgrid: error: output exists; use --force to overwrite it (out.h5)" ]]
   [ "$(sha256sum out.h5)" = "$before" ]
-  run mkgrid --quiet --force --config "$SCENES/small.toml" --set lattice.spacing=0.01 -o out.h5
+  run mkgrid --quiet --force --config "$SCENES/small.toml" --set lattice.spacing=0.008 -o out.h5
   assert_success
   [ "$(sha256sum out.h5)" != "$before" ]
   [ -z "$(find . -name '*.tmp-*')" ]
@@ -131,7 +131,7 @@ load clean_failure
 }
 
 @test "mkgrid: a spacing larger than a body" {
-  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.04 -o out.h5
+  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.04 --set sph.smoothing_length=0.1 -o out.h5
   assert_clean_failure 1 mkgrid out.h5 "key 'projectile.radius' (0.030000 m) is smaller than lattice.spacing"
   run --separate-stderr mkgrid --set scene.geometry=box --set box.size=[0.1,0.001,0.02] -o out.h5
   assert_clean_failure 1 mkgrid out.h5 "key 'box.size'"
