@@ -27,17 +27,21 @@ void require_rows(hid_t f, const std::string& name, hsize_t rows, hsize_t cols, 
                 path);
 }
 
-void require_finite(const std::vector<double>& v, const std::string& name, const std::string& path) {
+// Names the fragment (the row) and, for an F x 3 dataset, the component.
+void require_finite(const std::vector<double>& v, const std::string& name, hsize_t cols, const std::string& path) {
+  static const char* xyz[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
-      throw Error("dataset " + name + " holds a non-finite value at element " + std::to_string(i), path);
+      throw Error("dataset " + name + " holds a non-finite value for fragment " + std::to_string(i / cols) +
+                      (cols == 3 ? std::string(", component ") + xyz[i % 3] : std::string()),
+                  path);
 }
 
 std::vector<double> read_real(hid_t f, const std::string& name, hsize_t rows, hsize_t cols, const std::string& path) {
   require_rows(f, name, rows, cols, path);
   std::vector<double> v;
   h5::read(f, name, v, path);
-  require_finite(v, name, path);
+  require_finite(v, name, cols, path);
   return v;
 }
 
@@ -76,11 +80,11 @@ FragmentCatalogue read_catalogue(hid_t file, const std::string& path) {
   h5::read(file, g + "n_particles", cat.n_particles, path);
   for (std::size_t i = 0; i < n; ++i)
     if (cat.n_particles[i] <= 0)
-      throw Error("dataset " + g + "n_particles holds a non-positive count at element " + std::to_string(i), path);
+      throw Error("dataset " + g + "n_particles holds a non-positive count for fragment " + std::to_string(i), path);
   cat.mass = read_real(file, g + "mass", n, 1, path);
   for (std::size_t i = 0; i < n; ++i)
     if (!(cat.mass[i] > 0))
-      throw Error("dataset " + g + "mass holds a non-positive mass at element " + std::to_string(i), path);
+      throw Error("dataset " + g + "mass holds a non-positive mass for fragment " + std::to_string(i), path);
   auto r = read_real(file, g + "centre_of_mass", n, 3, path);
   auto v = read_real(file, g + "velocity", n, 3, path);
   for (std::size_t i = 0; i < n; ++i)

@@ -192,6 +192,12 @@ PY
 @test "a non-finite value is reported by particle id and component, not by flat element index" {
   run --separate-stderr collide "$DATA/nan_position.h5" -o out.h5
   assert_clean_failure 1 collide out.h5 "dataset /particles/position holds a non-finite value for particle id 2 (row 2), component y"
+  # the fragment catalogue likewise, by fragment and component
+  grid g.h5
+  fof g.h5 -o f.h5 --quiet
+  $PY -c 'import h5py; f = h5py.File("f.h5", "r+"); v = f["fragments/velocity"]; v[1, 2] = float("nan")'
+  run --separate-stderr fourpop f.h5 -o p.h5
+  assert_clean_failure 1 fourpop p.h5 "dataset /fragments/velocity holds a non-finite value for fragment 1, component z (f.h5)"
 }
 
 @test "a misspelt key gets the nearest known key" {
