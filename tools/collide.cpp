@@ -133,7 +133,9 @@ std::vector<std::pair<std::string, std::vector<double>>> read_carried_rates(cons
 int main(int argc, char** argv) {
   Tool tool("collide", "collide: solid-body SPH with the porosity model, integrated in time", Tool::Input::One);
   bool resume = false;
-  tool.app().add_flag("--resume", resume, "continue from OUTPUT's checkpoint when there is one");
+  tool.app().add_flag("--resume", resume,
+                      "continue from OUTPUT's checkpoint when there is one (without --resume an existing checkpoint "
+                      "is refused; --force removes it and starts again)");
   return tool.run(argc, argv, [&](Tool& t) {
     ParticleFile pf = read_particle_file(t.input());
     Scene scene = t.scene(pf.parameters);

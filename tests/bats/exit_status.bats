@@ -66,9 +66,11 @@ check_interrupted() {
 
 @test "collide: 130 on SIGINT during the run, after a checkpoint that --resume continues" {
   grid g.h5
-  collide g.h5 -o part.h5 --quiet --set run.t_end=0.2 2> err.txt &
+  collide g.h5 -o part.h5 --set run.t_end=0.2 2> err.txt > /dev/null &
   pid=$!
-  sleep 1
+  # the "physics:" line comes just before the time loop
+  for i in $(seq 50); do grep -q '^collide: physics:' err.txt && break; sleep 0.2; done
+  sleep 0.5
   kill -INT $pid 2>/dev/null || true
   status=0
   wait $pid || status=$?
