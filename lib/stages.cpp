@@ -54,7 +54,10 @@ const Ownership& find(const std::string& key) {
     std::string p = o.prefix;
     if (p.back() == '.' ? key.rfind(p, 0) == 0 : key == p) return o;
   }
-  throw Error("internal: key '" + key + "' has no owning stage");
+  // A key of a section not listed above is a physics or run key: collide's
+  // (list it above when it describes the particle file).
+  static const Ownership physics{"", "collide", "collide"};
+  return physics;
 }
 
 std::string g(double v) {
