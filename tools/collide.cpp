@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
         throw Error("a checkpoint of this output exists (" + checkpoint_when(ckpt) +
                         "): rerun with --resume to go on from it, or with --force to start again from the input",
                     ckpt);
-      t.info("--force without --resume: removing the checkpoint " + ckpt + " (" + checkpoint_when(ckpt) +
+      t.warn("--force without --resume: removing the checkpoint " + ckpt + " (" + checkpoint_when(ckpt) +
              ") and starting again from the input");
       std::error_code ec;
       fs::remove(ckpt, ec);

@@ -57,9 +57,9 @@ grid() { mkgrid --config "$SCENES/small.toml" "${TINY[@]}" -o "$1" --quiet "${@:
   [[ "$stderr" == *"--resume"*"--force"*"(part.checkpoint.h5)" ]] || fail "$stderr"
   [ "$(sha256sum part.checkpoint.h5)" = "$before" ] || fail "the checkpoint changed"
   # --force starts again from the input, and says so
-  run --separate-stderr collide in.h5 -o part.h5 --force
+  run --separate-stderr collide in.h5 -o part.h5 --force --quiet
   assert_success
-  [[ "$stderr" == *"removing the checkpoint part.checkpoint.h5"* ]] || fail "$stderr"
+  [[ "$stderr" == *"collide: warning: --force without --resume: removing the checkpoint part.checkpoint.h5"* ]] || fail "$stderr"
   assert_file_not_exists part.checkpoint.h5
   run $PY -c 'import h5py; print(h5py.File("part.h5")["log/step"][0])'
   assert_output "0"
