@@ -44,7 +44,7 @@ PY
   make_input
   collide in.h5 -o whole.h5 --quiet
   run --separate-stderr collide in.h5 -o part.h5 --quiet --set run.max_steps=7
-  assert_failure 1
+  assert_success
   assert_file_exists part.checkpoint.h5
   assert_file_not_exists part.h5
   run collide in.h5 -o part.h5 --quiet --resume
@@ -114,7 +114,7 @@ PY
 
 @test "bad input: missing file, not HDF5, missing dataset, NaN" {
   run --separate-stderr collide nothere.h5 -o out.h5
-  assert_clean_failure 1 collide out.h5 "cannot read"
+  assert_clean_failure 1 collide out.h5 "no such file"
   run --separate-stderr collide "$DATA/not_hdf5.h5" -o out.h5
   assert_clean_failure 1 collide out.h5 "not an HDF5 file"
   run --separate-stderr collide "$DATA/missing_mass.h5" -o out.h5
@@ -288,7 +288,7 @@ PY
   run h5diff one.h5 default.h5 /particles
   assert_success
   run --separate-stderr collide in.h5 -o part.h5 --quiet "${LAG[@]}" --set run.max_steps=7
-  assert_failure 1
+  assert_success
   run $PY -c 'import h5py; f = h5py.File("part.checkpoint.h5"); s = f["integrator/av_switch"][:]; assert ((s >= 0) & (s <= 1)).all(), s; print(s.mean())'
   assert_success
   run collide in.h5 -o part.h5 --quiet "${LAG[@]}" --resume

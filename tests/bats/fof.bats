@@ -21,7 +21,7 @@ p, c = f["particles"], f["fragments"]
 frag, body = p["fragment"][:], p["body"][:]
 assert (frag == body).all(), "fragment 0 must be the target, 1 the projectile"
 assert c.attrs["n_fragments"] == 2 and c.attrs["link_rule"] == "distance < linking_length"
-assert abs(c.attrs["linking_length"] - 0.0195) < 1e-15
+assert abs(c.attrs["linking_length"] - 0.021) < 1e-15
 units = {"n_particles": "1", "mass": "kg", "centre_of_mass": "m", "velocity": "m/s",
          "mean_filling_factor": "1", "energy_translational": "J", "energy_rotational": "J",
          "energy_librational": "J"}
@@ -135,7 +135,7 @@ PY
 
 @test "fof: a missing input file" {
   run --separate-stderr fof nothing.h5 -o out.h5
-  assert_clean_failure 1 fof out.h5 "cannot read file (nothing.h5)"
+  assert_clean_failure 1 fof out.h5 "no such file (nothing.h5)"
 }
 
 check_bad() {

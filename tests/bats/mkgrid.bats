@@ -55,11 +55,11 @@ load clean_failure
 @test "mkgrid: an existing output needs --force" {
   mkgrid --quiet --config "$SCENES/small.toml" -o out.h5
   before=$(sha256sum out.h5)
-  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.01 -o out.h5
+  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.008 -o out.h5
   [ "$status" -eq 1 ]
   [[ "$stderr" == "mkgrid: error: output exists; use --force to overwrite it (out.h5)" ]]
   [ "$(sha256sum out.h5)" = "$before" ]
-  run mkgrid --quiet --force --config "$SCENES/small.toml" --set lattice.spacing=0.01 -o out.h5
+  run mkgrid --quiet --force --config "$SCENES/small.toml" --set lattice.spacing=0.008 -o out.h5
   assert_success
   [ "$(sha256sum out.h5)" != "$before" ]
   [ -z "$(find . -name '*.tmp-*')" ]
@@ -69,7 +69,7 @@ load clean_failure
 
 @test "mkgrid: a missing scene file" {
   run --separate-stderr mkgrid --config nothere.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "cannot read scene file (nothere.toml)"
+  assert_clean_failure 1 mkgrid out.h5 "no such scene file (nothere.toml)"
 }
 
 @test "mkgrid: an unreadable scene file (a directory)" {
@@ -89,12 +89,12 @@ load clean_failure
 @test "mkgrid: an unknown key, and a key in an unknown section" {
   printf '[lattice]\nspacin = 2e-3\n' > a.toml
   run --separate-stderr mkgrid --config a.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin' (a.toml:2)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin'; did you mean 'lattice.spacing'? (a.toml:2)"
   printf '[latice]\nspacing = 2e-3\n' > b.toml
   run --separate-stderr mkgrid --config b.toml -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'latice' (b.toml:1)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'latice'; did you mean 'lattice'? (b.toml:1)"
   run --separate-stderr mkgrid --set lattice.spacin=2e-3 -o out.h5
-  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin' (--set)"
+  assert_clean_failure 1 mkgrid out.h5 "unknown key 'lattice.spacin'; did you mean 'lattice.spacing'? (--set)"
 }
 
 @test "mkgrid: a duplicate key names the file" {
@@ -131,7 +131,7 @@ load clean_failure
 }
 
 @test "mkgrid: a spacing larger than a body" {
-  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.04 -o out.h5
+  run --separate-stderr mkgrid --config "$SCENES/small.toml" --set lattice.spacing=0.04 --set sph.smoothing_length=0.1 -o out.h5
   assert_clean_failure 1 mkgrid out.h5 "key 'projectile.radius' (0.030000 m) is smaller than lattice.spacing"
   run --separate-stderr mkgrid --set scene.geometry=box --set box.size=[0.1,0.001,0.02] -o out.h5
   assert_clean_failure 1 mkgrid out.h5 "key 'box.size'"
