@@ -225,8 +225,8 @@ ParticleFile read_particle_file(const std::string& path) {
     if (!h5::exists(f, name)) continue;
     require_shape(f, name, n, 1, path);
     h5::read(f, name, *v, path);
-    require_finite(*v, name, path);
-    require_positive(*v, name, path);
+    require_finite(*v, name, path, p.id);
+    require_positive(*v, name, path, p.id);
   }
   for (auto b : p.body)
     if (b < 0) throw Error("dataset /particles/body holds a negative body index", path);
