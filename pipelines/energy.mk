@@ -12,12 +12,12 @@
 
 EN_DIR    := $(RUNS)/energy
 EN_DOC    := $(DOCS)/outcome/energy
-# One speed near each damping's half-resolution threshold
-# (docs/outcome/threshold_candidates.csv): the default 12/13 m/s homogeneous
-# and 15/17 m/s at phi_sigma 0.05, noswitch 21/22 and 16/17 m/s.
-EN_CASES  ?= half_s0_default_v13 half_s0.05_default_v13 half_s0_noswitch_v17 half_s0.05_noswitch_v17 \
-             half_s0_consistent_v13 half_s0.05_consistent_v13 half_s0_group_v17 half_s0.05_group_v17 \
-             quarter_s0_default_v16 quarter_s0.05_default_v16 quarter_s0_consistent_v16 quarter_s0.05_consistent_v16
+# The default and the viscosity everywhere (noswitch) are measured on the
+# dissipation runs (dissipation.mk: 14 and 19 m/s, docs/outcome/dissipation.md);
+# here the energy-consistent formulation (consistent) at the default's 14 m/s
+# and the group scene (group: the viscosity everywhere and miluphcuda's
+# conventions) at noswitch's 19 m/s, homogeneous and phi_sigma 0.05.
+EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))

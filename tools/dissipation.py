@@ -63,6 +63,11 @@ def velocity_gradient_measures(f):
     return np.abs(div), np.linalg.norm(curl, axis=1)
 
 
+LEDGER = [("E_el", "elastic_energy"), ("W_visc", "work_viscosity"), ("W_comp", "work_plastic_compaction"),
+          ("W_tens", "work_plastic_tension"), ("W_shear", "work_plastic_shear"), ("W_g", "work_shear_modulus")]
+LEDGER_KEYS = tuple(k for _, k in LEDGER) + ("energy_error",)
+
+
 def snapshot_row(label, path, vol0, log):
     with h5py.File(path) as f:
         t = float(f.attrs["time"])
@@ -71,11 +76,19 @@ def snapshot_row(label, path, vol0, log):
         adiv, acurl = velocity_gradient_measures(f)
     fb = adiv / np.maximum(adiv + acurl, 1e-300)
     k = int(np.argmin(np.abs(log["time"] - t)))
-    return {"run": label, "time": "%.4g" % t, "E_int": "%.4g" % e_int(m, v),
-            "mean_div": "%.4g" % adiv.mean(), "mean_curl": "%.4g" % acurl.mean(),
-            "f_div": "%.3f" % ((fb * adiv).sum() / adiv.sum()),
-            "dV_over_V0": "%.4f" % ((m / rho).sum() / vol0 - 1),
-            "yielded": "%.3f" % (log["n_yielded"][k] / len(m))}
+    row = {"run": label, "time": "%.4g" % t, "E_int": "%.4g" % e_int(m, v),
+           "mean_div": "%.4g" % adiv.mean(), "mean_curl": "%.4g" % acurl.mean(),
+           "f_div": "%.3f" % ((fb * adiv).sum() / adiv.sum()),
+           "dV_over_V0": "%.4f" % ((m / rho).sum() / vol0 - 1),
+           "yielded": "%.3f" % (log["n_yielded"][k] / len(m))}
+    # collide's energy ledger (docs/collide.md) at the snapshot's time [J],
+    # interpolated between the log's rows; the residual in % of E_kin(0).
+    for col, key in LEDGER:
+        if key in log:
+            row[col] = "%.4g" % np.interp(t, log["time"], log[key])
+    if "energy_error" in log:
+        row["residual_pct"] = "%.2f" % (100 * np.interp(t, log["time"], log["energy_error"]))
+    return row
 
 
 def outcome_tool():
@@ -103,7 +116,7 @@ def main():
             vol0 = (f["particles/mass"][:] / f["particles/density"][:]).sum()
         with h5py.File(os.path.join(run, "final.h5")) as f:
             g = f["log"]
-            log = {k: g[k][:] for k in ("time", "kinetic_energy", "momentum", "n_yielded")}
+            log = {k: g[k][:] for k in ("time", "kinetic_energy", "momentum", "n_yielded") + LEDGER_KEYS if k in g}
             mtot = f["particles/mass"][:].sum()
             version = next((str(f["provenance"][k].attrs.get("version", "?")) for k in f["provenance"]
                             if k.endswith("collide")), "?")
@@ -121,10 +134,19 @@ def main():
         w.writerows(rows)
     os.replace(tmp, a.csv)
 
+    keys = ["run", "time", "E_int", "mean_div", "mean_curl", "f_div", "dV_over_V0", "yielded"]
     out = ["| run | t (s) | E_int (J) | mean abs(div v) (1/s) | mean abs(curl v) (1/s) | Balsara f, div-weighted | dV/V0 | yielded |",
            "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % tuple(r.values()))
+        out.append("| %s |" % " | ".join(r[k] for k in keys))
+    if "W_visc" in rows[0]:
+        out += ["", "The energy ledger at the same times (collide's step log, docs/collide.md, \"The energy ledger\"), in J: "
+                "the elastic energy, the works of the artificial viscosity, of compaction, tension and the von Mises "
+                "limiter, W_g of the state-dependent shear modulus, and the balance's residual in % of E_kin(0):", "",
+                "| run | t (s) | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual (%) |",
+                "|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            out.append("| %s |" % " | ".join(r[k] for k in ["run", "time"] + [c for c, _ in LEDGER] + ["residual_pct"]))
     out += ["", "At the end of each run (E_int from collide's log; m1/m_tot from fof and fourpop on the final state):", "",
             "| run | E_int at 0.01 / 0.02 / 0.05 / 0.1 s (J) | E_int at the end (J) | m1/m_tot | N_pw | N_sr | collide |",
             "|---|---|---|---|---|---|---|"]
