@@ -10,6 +10,12 @@ CPPFLAGS += -Ilib $(patsubst -I%,-isystem %,$(shell pkg-config --cflags hdf5-ser
             -DDUSTSPH_VERSION='"$(VERSION)"'
 CXXFLAGS ?= -O3
 ARCH     ?= -march=native
+# The build folder: a second build with other flags lives beside the first,
+# e.g. the generic x86-64 unit tests of .ci/run:
+#   make BUILD=build/generic ARCH=-march=x86-64-v2 build/generic/unit_tests
+# (bin/ holds the default build's tools; BINDIR moves them too).
+BUILD    ?= build
+BINDIR   ?= bin
 CXXFLAGS += $(ARCH) -fno-math-errno
 # GCC on x86 turns the pair loop's loads through 64-bit indices into hardware
 # gathers, which are slower than its scalar loads on the processors measured
@@ -20,12 +26,12 @@ CXXFLAGS += -std=c++17 -fopenmp -Wall -Wextra -Wpedantic -Wshadow $(WERROR)
 LDLIBS   += $(shell pkg-config --libs hdf5-serial gsl 2>/dev/null) -fopenmp
 
 LIB_SRC  := $(wildcard lib/*.cpp)
-LIB_OBJ  := $(LIB_SRC:lib/%.cpp=build/lib/%.o)
+LIB_OBJ  := $(LIB_SRC:lib/%.cpp=$(BUILD)/lib/%.o)
 TOOL_SRC := $(wildcard tools/*.cpp)
-TOOLS    := $(TOOL_SRC:tools/%.cpp=bin/%)
+TOOLS    := $(TOOL_SRC:tools/%.cpp=$(BINDIR)/%)
 TEST_SRC := $(wildcard tests/unit/*.cpp)
-TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=build/tests/%.o)
-LIBA     := build/libdustsph.a
+TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=$(BUILD)/tests/%.o)
+LIBA     := $(BUILD)/libdustsph.a
 
 .PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation
 all: $(TOOLS)
@@ -33,23 +39,23 @@ all: $(TOOLS)
 deps:
 	@tools/install-deps.sh
 
-build/lib/%.o: lib/%.cpp
+$(BUILD)/lib/%.o: lib/%.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
-build/tests/%.o: tests/unit/%.cpp
+$(BUILD)/tests/%.o: tests/unit/%.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
-build/tools/%.o: tools/%.cpp
+$(BUILD)/tools/%.o: tools/%.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # The version is compiled into tool.o: rebuild it when `git describe` changes.
-build/version.stamp: FORCE
+$(BUILD)/version.stamp: FORCE
 	@mkdir -p $(@D)
 	@echo '$(VERSION)' | cmp -s - $@ || echo '$(VERSION)' > $@
-build/lib/tool.o: build/version.stamp
+$(BUILD)/lib/tool.o: $(BUILD)/version.stamp
 .PHONY: FORCE
 FORCE:
 
@@ -57,23 +63,23 @@ $(LIBA): $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-bin/%: build/tools/%.o $(LIBA)
-	@mkdir -p bin
+$(BINDIR)/%: $(BUILD)/tools/%.o $(LIBA)
+	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $< $(LIBA) $(LDLIBS) -o $@
 
-build/unit_tests: $(TEST_OBJ) $(LIBA)
+$(BUILD)/unit_tests: $(TEST_OBJ) $(LIBA)
 	$(CXX) $(CXXFLAGS) $(TEST_OBJ) $(LIBA) $(LDLIBS) -lgtest -lgtest_main -pthread -o $@
 
-unit: build/unit_tests
-	OMP_NUM_THREADS=2 build/unit_tests
+unit: $(BUILD)/unit_tests
+	OMP_NUM_THREADS=2 $(BUILD)/unit_tests
 
 bats: $(TOOLS)
 	bats tests/bats
 
 # The README's test command: dependencies, build, unit tests, end-to-end tests.
 test: deps
-	@$(MAKE) --no-print-directory all build/unit_tests
-	@tests/run-all.sh
+	@$(MAKE) --no-print-directory all $(BUILD)/unit_tests
+	@UNIT_TESTS=$(BUILD)/unit_tests tests/run-all.sh
 
 demo: deps
 	@$(MAKE) --no-print-directory all
@@ -84,7 +90,7 @@ validate bench paper accuracy initial outcome threshold stability dissipation: d
 	@$(MAKE) --no-print-directory -C pipelines $@
 
 clean:
-	rm -rf build bin
+	rm -rf build bin $(BUILD) $(BINDIR)
 
--include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(TOOL_SRC:tools/%.cpp=build/tools/%.d)
+-include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(TOOL_SRC:tools/%.cpp=$(BUILD)/tools/%.d)
 .SECONDARY:

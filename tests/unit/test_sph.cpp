@@ -408,7 +408,12 @@ void expect_vector_loop_matches_generic() {
 
 TEST(SphRates, VectorPairLoopMatchesTheGenericLoop) {
   // The same rates to round-off (the order of the sums differs), with the
-  // switch and without.
+  // switch and without. A build without AVX-512 has no vector loop (both
+  // runs would take the generic one): a skip, not a pass. .ci/run builds
+  // the unit tests for the machine and for generic x86-64, so that where
+  // the machine has AVX-512 both loops are compiled and tested.
+  if (!vector_pairs<true, false, false, false, false>())
+    GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop to compare";
   expect_vector_loop_matches_generic<true>();
   expect_vector_loop_matches_generic<false>();
 }
