@@ -35,11 +35,13 @@ std::array<double, 3> centroid(const Particles& p, int body) {
 }
 
 // Smallest distance between a particle of body 0 and one of body 1, searched
-// within `reach` (larger distances report `reach`).
+// within `reach` (cells of edge `reach`, their 3^3 block): infinity when no
+// pair lies within it, so that a bound on the result is not met by the
+// search's reach.
 double min_distance_between_bodies(const Particles& p, double reach) {
   CellGrid grid;
   grid.build(p.pos, reach);
-  double best = reach;
+  double best = std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < p.size(); ++a) {
     if (p.body[a] != 1) continue;
     std::int64_t c = grid.cell_of(p.pos[0][a], p.pos[1][a], p.pos[2][a]);
@@ -101,9 +103,16 @@ TEST(Lattice, BodiesStartMoreThanHApart) {
 }
 
 TEST(Lattice, PaperBodiesStartMoreThanHApart) {
+  // The spheres' surfaces are projectile.gap h = 1.1 h apart (lib/lattice.cpp),
+  // and the outermost lattice points lie within a spacing of each surface:
+  // the nearest pair is more than h apart and less than 1.1 h + 2 dx.
   Scene s;
   Particles p = build_bodies(s);
-  EXPECT_GT(min_distance_between_bodies(p, 3 * s.real("sph.smoothing_length")), s.real("sph.smoothing_length"));
+  const double h = s.real("sph.smoothing_length"), dx = s.real("lattice.spacing");
+  ASSERT_DOUBLE_EQ(s.real("projectile.gap"), 1.1);
+  const double d = min_distance_between_bodies(p, 3 * h);
+  EXPECT_GT(d, h);
+  EXPECT_LT(d, 1.1 * h + 2 * dx);
 }
 
 TEST(Lattice, ImpactParameterOffsetsTheProjectile) {

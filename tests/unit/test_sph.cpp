@@ -10,6 +10,7 @@
 #include "kernel.hpp"
 #include "lattice.hpp"
 #include "material.hpp"
+#include "reference_rates.hpp"
 #include "rng.hpp"
 #include "solver.hpp"
 #include "sph_material.hpp"
@@ -272,11 +273,44 @@ TEST(SphRates, LaggedSwitchFactorIsThePassFactorOfTheSameState) {
   EXPECT_GT(mean, 0.1);  // not all 0 or all 1
   EXPECT_LT(mean, 0.9);
   // The next evaluation applies these factors: with the velocities changed,
-  // its rates are those of the pass's factors of the previous state.
+  // its rates are those of the pass's factors of the previous state, as the
+  // brute-force sums of MODEL.md Sect. 4 with those factors give them
+  // (reference_rates.hpp; the elastic law's p = K (rho/(phi0 rho_s) - 1),
+  // c = sqrt(K/rho), c_L = sqrt((K + 4 mu/3)/rho) by hand), and not those of
+  // the new state's own factors.
   Rates again = r;
   for (std::size_t a = 0; a < p.size(); ++a) p.vel[0][a] += 40.0 * p.pos[1][a];
   evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, sp, s, again);
   for (std::size_t a = 0; a < p.size(); ++a) ASSERT_EQ(s.av_switch[a], r.av_switch[a]);
+  dustsph_test::ReferenceInputs in;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    in.pressure.push_back(1e5 * (p.density[a] / (p.phi0[a] * kRhoS) - 1));
+    in.bulk_speed.push_back(std::sqrt(1e5 / p.density[a]));
+    in.long_speed.push_back(std::sqrt((1e5 + 4.0 / 3.0 * 5e4) / p.density[a]));
+    in.shear_modulus.push_back(5e4);
+  }
+  dustsph_test::ReferenceParams rp;
+  rp.h = kH, rp.alpha = sp.alpha, rp.beta = sp.beta;
+  in.factor = pass;
+  const dustsph_test::ReferenceRates lagged_ref = dustsph_test::reference_rates(p, in, rp);
+  SphParams own = sp;
+  own.lagged_switch = false;
+  StageScratch s_own;
+  Rates r_own;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, own, s_own, r_own);
+  in.factor = s_own.av_switch;
+  const dustsph_test::ReferenceRates own_ref = dustsph_test::reference_rates(p, in, rp);
+  double scale = 0, gap = 0, gap_own = 0, gap_own_code = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) {
+      scale = std::max(scale, std::abs(lagged_ref.dvel[d][a]));
+      gap = std::max(gap, std::abs(again.dvel[d][a] - lagged_ref.dvel[d][a]));
+      gap_own = std::max(gap_own, std::abs(again.dvel[d][a] - own_ref.dvel[d][a]));
+      gap_own_code = std::max(gap_own_code, std::abs(r_own.dvel[d][a] - own_ref.dvel[d][a]));
+    }
+  EXPECT_LT(gap, 1e-12 * scale);
+  EXPECT_LT(gap_own_code, 1e-12 * scale);  // the switch's own pass: the reference with its factors
+  EXPECT_GT(gap_own, 1e-4 * scale);        // and the two sets of factors give other rates
 }
 
 TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
