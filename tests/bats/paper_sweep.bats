@@ -72,9 +72,49 @@ PY
   done
   run grep -c '^| [0-9.]* | [0-9.]* | ' "$D/README.md"
   assert_success
-  run grep -E '^\| [1-5] \| .* \| \*\*(yes|no|partly|undecided)\*\* \|' "$D/README.md"
+  # The five findings: each verdict follows from its checks (a ? makes it
+  # undecided, all ticks yes, some partly, none no), and the checks from this
+  # sweep's tables: at 4 ms every body is still one merged body (m1 = m_tot,
+  # no fragment, no power-law fit), so the homogeneous bodies stick at
+  # 10 m/s (tick) but do not fragment at 12.5 m/s (cross), nothing falls or
+  # grows with phi_sigma, E_sr carries none of E_tot's change, and kappa has
+  # no values.
+  run $PY - "$D" <<'PY'
+import csv, math, re, sys
+d = sys.argv[1]
+t2 = list(csv.DictReader(open(d + "/table2.csv")))
+t3 = list(csv.DictReader(open(d + "/table3.csv")))
+for r in t2:  # the premise of the verdicts below
+    assert float(r["m2"]) == 0 and float(r["m_pw"]) == 0 and float(r["m_sr"]) == 0, r
+    assert float(r["m1"]) == float(t2[0]["m1"]), r
+assert all(math.isnan(float(r["kappa"])) for r in t3), t3
+rows = {}
+for line in open(d + "/README.md"):
+    m = re.match(r"^\| ([1-5]) \| (.*) \| \*\*(yes|no|partly|undecided)\*\* \| (.*) \| (yes|no|partly|undecided) \|$", line)
+    if m:
+        rows[int(m.group(1))] = (m.group(3), [c.strip() for c in m.group(4).split("; ")])
+assert sorted(rows) == [1, 2, 3, 4, 5], sorted(rows)
+for n, (verdict, checks) in rows.items():
+    marks = [c[0] for c in checks]
+    assert set(marks) <= set("\u2714\u2718?"), (n, checks)
+    want = ("undecided" if "?" in marks else "yes" if set(marks) == {"\u2714"} else
+            "partly" if "\u2714" in marks else "no")
+    assert verdict == want, (n, verdict, checks)
+v1 = rows[1][1]
+assert v1[0].startswith("\u2714 sigma 0, v0 10: sticking") and v1[1].startswith("\u2718 sigma 0, v0 12.5: sticking"), v1
+assert rows[1][0] == "partly"
+assert rows[2][0] == "no" and rows[2][1][-1] == "\u2718 v0 10: the target first breaks at sigma = never", rows[2]
+assert rows[3][0] == "no", rows[3]
+assert [c for c in rows[4][1] if "E_sr carries" in c] == [c for c in rows[4][1] if c.startswith("\u2718") and "carries 0 %" in c], rows[4]
+assert len([c for c in rows[4][1] if "E_sr carries" in c]) == 2 and rows[4][0] in ("no", "partly"), rows[4]
+assert rows[5][0] == "undecided" and all("fewer than 2 values" in c for c in rows[5][1]), rows[5]
+yes = sum(v == "yes" for v, _ in rows.values())
+short = [l for l in open(d + "/README.md") if l.startswith("In short: ")]
+assert len(short) == 1 and short[0].startswith("In short: %d of the five findings" % yes), short
+print("ok")
+PY
   assert_success
-  assert_equal "${#lines[@]}" 5
+  assert_output ok
   run grep -F 'collide wall time per run' "$D/README.md"
   assert_success
   # the kinetic energy left: a row per run (4 runs) with its value at t = 0

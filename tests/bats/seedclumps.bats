@@ -130,12 +130,32 @@ h5check() {
   assert_clean_failure 1 seedclumps out.h5 "is a directory, not a particle file (adir)"
 }
 
-@test "seedclumps: an unreadable input (chmod 000)" {
-  [ "$(id -u)" -ne 0 ] || skip "runs as root, who reads any file; the directory case covers it"
+@test "seedclumps: an unreadable input (chmod 000), as an unprivileged user" {
+  # Root reads any file: as root the tool runs as the unprivileged user
+  # nobody (setpriv, util-linux), in a folder of its own that nobody may
+  # write (the test's folder is private to root). The same user first reads
+  # a readable copy there, so that the failure is the mode's and not the
+  # folder's.
+  local as_user=() dir
+  if [ "$(id -u)" -eq 0 ]; then
+    as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+    dir=$(mktemp -d /tmp/dustsph-unreadable.XXXXXX)
+    chmod 777 "$dir"
+  else
+    dir=$(mktemp -d "$BATS_TEST_TMPDIR/unreadable.XXXXXX")
+  fi
+  cd "$dir"
+  cp "$DATA/tiny.h5" readable.h5
   cp "$DATA/tiny.h5" locked.h5
+  chmod 644 readable.h5
   chmod 000 locked.h5
-  run --separate-stderr seedclumps locked.h5 -o out.h5
+  run "${as_user[@]}" "$ROOT/bin/seedclumps" --quiet readable.h5 -o ok.h5 --set clumps.sigma=0.02
+  assert_success
+  assert_file_exists ok.h5
+  run --separate-stderr "${as_user[@]}" "$ROOT/bin/seedclumps" locked.h5 -o out.h5
   assert_clean_failure 1 seedclumps out.h5 "cannot read file (locked.h5)"
+  cd "$BATS_TEST_TMPDIR"
+  rm -rf "$dir"
 }
 
 check_bad() {  # check_bad FILE MESSAGE

@@ -44,18 +44,36 @@ export OMP_NUM_THREADS=1
   assert_success
 }
 
-@test "validation (d): rubber rings with artificial stress rebound, no particle leaves" {
+@test "validation (d): rubber rings with artificial stress rebound and separate intact; without it they stay stuck" {
   mkgrid --config "$VAL/rings.toml" --quiet -o in.h5 \
     --set lattice.spacing=5e-3 --set sph.smoothing_length=15e-3
-  collide in.h5 -o out.h5 --quiet --set run.t_end=0.011 --set 'run.snapshots=[0.004,0.008]'
+  # the scene's own end time, 16 ms: the rings have rebounded and parted
+  collide in.h5 -o out.h5 --quiet --set 'run.snapshots=[0.004,0.008]'
   fof out.h5 -o fof.h5 --quiet
+  # the validator's acceptance: the relative velocity reverses, exactly the
+  # two rings as fragments, each whole, no single particle
   run "${VPY[@]}" rings in.h5 out.h5 fof.h5 out.snap000.h5 out.snap001.h5 --json d.json
-  # two particles across the ring; at 11 ms the rings are still in contact
-  # (one fragment): assert the rebound and that nothing broke off
+  assert_success
+  assert_output --partial "rings_intact=True"
   run /usr/bin/python3 -c '
 import json; d = json.load(open("d.json"))
-assert d["v_rel_initial"] < 0 and d["v_rel_final"] > 0, d
-assert d["singles"] == 0 and d["fragments"] <= 2, d'
+assert d["t_end"] == 0.016 and d["artificial_stress"] == 0.3, d
+assert d["fragments"] == 2 and d["singles"] == 0 and d["rings_intact"], d
+assert d["v_rel_initial"] < -11 and d["restitution"] > 0.6, d'
+  assert_success
+  # Without the artificial stress the tensile instability holds the rings
+  # together (Gray et al. 2001): one fragment, and the validator fails.
+  mkgrid --config "$VAL/rings.toml" --quiet -o in0.h5 \
+    --set lattice.spacing=5e-3 --set sph.smoothing_length=15e-3 --set sph.artificial_stress=0
+  collide in0.h5 -o out0.h5 --quiet --set 'run.snapshots=[0.004,0.008]'
+  fof out0.h5 -o fof0.h5 --quiet
+  run "${VPY[@]}" rings in0.h5 out0.h5 fof0.h5 out0.snap000.h5 out0.snap001.h5 --json d0.json
+  assert_failure 1
+  assert_output --partial "rings_intact=False"
+  run /usr/bin/python3 -c '
+import json; d, d0 = json.load(open("d.json")), json.load(open("d0.json"))
+assert d0["artificial_stress"] == 0 and d0["fragments"] == 1, d0
+assert d0["restitution"] < d["restitution"] - 0.05, (d0["restitution"], d["restitution"])'
   assert_success
 }
 
