@@ -223,20 +223,33 @@ PY
   assert_success
   assert_output --partial "square-root limiter"
   collide in.h5 -o stage.h5 --quiet --set integrator.plastic_update=stage
+  collide in.h5 -o half.h5 --quiet --set integrator.courant=0.15 --set integrator.force_factor=0.15
   run $PY - <<'PY'
 import h5py, numpy as np
-def j2(path):
+def state(path):
     f = h5py.File(path)
     assert f["log/n_yielded"][1:].max() > 0, path
-    s = f["particles/deviatoric_stress"][:]
+    i = np.argsort(f["particles/id"][:])
+    s = f["particles/deviatoric_stress"][:][i]
     assert np.isfinite(s).all(), path
-    return (0.5 * (s[:, 0]**2 + s[:, 3]**2 + s[:, 5]**2) + s[:, 1]**2 + s[:, 2]**2 + s[:, 4]**2).mean()
-paper, root, stage = j2("paper.h5"), j2("root.h5"), j2("stage.h5")
+    j2 = (0.5 * (s[:, 0]**2 + s[:, 3]**2 + s[:, 5]**2) + s[:, 1]**2 + s[:, 2]**2 + s[:, 4]**2).mean()
+    return j2, f["particles/reference_filling_factor"][:][i], f["particles/velocity"][:][i]
+(paper, phi_p, v_p), (root, phi_r, v_r), (stage, phi_s, v_s), (_, phi_h, v_h) = (
+    state(p) for p in ("paper.h5", "root.h5", "stage.h5", "half.h5"))
 print(paper, root, stage)
 # The paper's limiter pulls a yielded state inside the surface, the square
 # root returns it onto the surface: more shear stress survives.
 assert root > paper, (root, paper)
-assert stage != paper
+# The per-stage update commits phi0 on the state the rates are evaluated on
+# as well: the compaction the run remembers moves (runs with the same
+# settings give the same bits, so any change is the option's), but within a
+# step, by less than half of what halving the step (the time error) moves
+# it, in phi0 and in the velocities.
+d_stage, d_half = np.abs(phi_s - phi_p).max(), np.abs(phi_h - phi_p).max()
+dv_stage, dv_half = np.abs(v_s - v_p).max(), np.abs(v_h - v_p).max()
+print(d_stage, d_half, dv_stage, dv_half)
+assert d_stage > 1e-6, d_stage
+assert d_stage < 0.5 * d_half and dv_stage < 0.5 * dv_half, (d_stage, d_half, dv_stage, dv_half)
 PY
   assert_success
 }
@@ -258,16 +271,37 @@ PY
   run collide in.h5 -o bad.h5 --quiet --set sph.av_switch=monaghan
   assert_failure 1
   assert_output --partial "sph.av_switch"
+  collide in.h5 -o half.h5 --quiet --set integrator.courant=0.15 --set integrator.force_factor=0.15
   run $PY - <<'PY'
 import h5py, numpy as np
 def state(path):
     f = h5py.File(path)
-    return f["particles/density"][:], f["particles/velocity"][:]
-rho0, v0 = state("base.h5")
+    i = np.argsort(f["particles/id"][:])
+    p = f["log/momentum"][:]
+    return (f["particles/position"][:][i], f["particles/velocity"][:][i], f["log/kinetic_energy"][-1],
+            np.abs(p - p[0]).max() / np.abs(p[0]).max())
+g = h5py.File("in.h5")
+x_in = g["particles/position"][:][np.argsort(g["particles/id"][:])]
+x0, v0, ke0, _ = state("base.h5")
+_, v_half, ke_half, _ = state("half.h5")
+moved = np.sqrt(((x0 - x_in) ** 2).sum(1)).mean()
+time_error = np.abs(v_half - v0).max()
 for name in ("corr.h5", "mass.h5", "bals.h5"):
-    rho, v = state(name)
-    assert np.isfinite(rho).all() and np.isfinite(v).all(), name
-    assert np.abs(rho - rho0).max() > 1e-9 * rho0.max() or np.abs(v - v0).max() > 1e-12, name
+    x, v, ke, drift = state(name)
+    assert np.isfinite(x).all() and np.isfinite(v).all(), name
+    # another spatial discretisation: the velocities move by more than
+    # halving the step moves them (the time error) ...
+    assert np.abs(v - v0).max() > 3 * time_error, (name, np.abs(v - v0).max(), time_error)
+    # ... in the same collision (the particles' paths within 2 % of their
+    # mean displacement), and with the momentum equation unchanged the
+    # momentum is kept to round-off
+    assert np.sqrt(((x - x0) ** 2).sum(1)).mean() < 0.02 * moved, name
+    assert drift < 1e-12, (name, drift)
+# Without the switch the viscosity acts in shear as well: less kinetic
+# energy is left, by more than the time error's change of it.
+_, _, ke_none, _ = state("bals.h5")
+print(ke0, ke_half, ke_none)
+assert ke0 - ke_none > 3 * abs(ke_half - ke0), (ke0, ke_none, ke_half)
 PY
   assert_success
 }
