@@ -22,20 +22,11 @@ PY=/usr/bin/python3
   [ "$($PY -c "print(int($tol > 0))")" -eq 1 ] || fail "v_frag <= v_stick in $row"
   # The sweep's rule for this row, with lo and hi at the committed speeds
   # (RUNS: the test's folder; the tools: this checkout's bin/).
-  W="$BATS_TEST_TMPDIR/runs/threshold/quarter_s0_default"
-  rule() {
-    env OMP_NUM_THREADS=2 make --no-print-directory -C "$ROOT/pipelines" RUNS="$BATS_TEST_TMPDIR/runs" \
-      th_lo_quarter="$v_stick" th_hi_quarter="$v_frag" th_args_quarter_s0_default="--tol $tol" "$W/threshold.csv"
-  }
-  run rule
-  # A run stopped by a signal from outside (collide writes a checkpoint and
-  # says so) is resumed once, as the sweep itself would be; any other
-  # failure fails the test.
-  if [ "$status" -ne 0 ] && grep -qs 'interrupted by signal' "$W"/v*/collide.log; then
-    echo "# a run was interrupted by a signal; resuming it" >&3
-    run rule
-  fi
+  run env OMP_NUM_THREADS=2 make --no-print-directory -C "$ROOT/pipelines" RUNS="$BATS_TEST_TMPDIR/runs" \
+    th_lo_quarter="$v_stick" th_hi_quarter="$v_frag" th_args_quarter_s0_default="--tol $tol" \
+    "$BATS_TEST_TMPDIR/runs/threshold/quarter_s0_default/threshold.csv"
   assert_success
+  W="$BATS_TEST_TMPDIR/runs/threshold/quarter_s0_default"
   # exactly the two runs, at the committed speeds, to the sweep's end time
   run ls "$W"
   assert_output "$(printf 'runs.csv\nthreshold.csv\nv%s\nv%s' "$v_frag" "$v_stick" | sort)"
