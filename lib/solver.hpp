@@ -2,6 +2,7 @@
 // material law, artificial viscosity, artificial stress and XSPH are template
 // parameters of one implementation, so a scene pays only for what it uses.
 #pragma once
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,13 +46,18 @@ class Solver {
   virtual std::size_t commit(Particles& p, StepLedger* ledger = nullptr) const = 0;
   // The start of a step's ledger: each particle's bulk elastic energy [J],
   // S:S [Pa^2] and shear compliance g [J/Pa^2] (sph_material.hpp).
-  virtual void begin_ledger(const Particles& p, StepLedger& ledger) const = 0;
+  // The defaults, for solvers without a material (tests): no stored energy.
+  virtual void begin_ledger(const Particles& p, StepLedger& ledger) const {
+    ledger.resize(p.size());
+    for (auto* v : {&ledger.bulk_before, &ledger.shear_square_before, &ledger.compliance_before})
+      std::fill(v->begin(), v->end(), 0.0);
+  }
   // The elastic energy of all particles, bulk and shear [J]; a serial sum,
   // the same bits for any number of threads.
-  virtual double elastic_energy(const Particles& p) const = 0;
+  virtual double elastic_energy(const Particles&) const { return 0.0; }
   // Gives the particles the plastic history that the law keeps, where the
   // file has none (Particles::yield_*); a no-op for every other law.
-  virtual void prepare(Particles& p) const = 0;
+  virtual void prepare(Particles&) const {}
   virtual bool xsph() const = 0;
   virtual std::string describe() const = 0;  // which physics runs
   double smoothing_length() const { return params_.h; }

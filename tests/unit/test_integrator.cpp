@@ -42,7 +42,7 @@ class TestSolver : public Solver {
     out.interactions = 0;
     if (evaluations) ++*evaluations;
   }
-  std::size_t commit(Particles&) const override { return 0; }
+  std::size_t commit(Particles&, StepLedger*) const override { return 0; }
   bool xsph() const override { return false; }
   std::string describe() const override { return "test rates"; }
 

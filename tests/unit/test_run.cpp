@@ -55,7 +55,7 @@ class TestSolver : public Solver {
       for (std::size_t a = 0; a < n; ++a)
         if (p.id[a] == 0) out.dvel[0][a] = std::numeric_limits<double>::quiet_NaN();
   }
-  std::size_t commit(Particles&) const override { return 0; }
+  std::size_t commit(Particles&, StepLedger*) const override { return 0; }
   bool xsph() const override { return false; }
   std::string describe() const override { return "test rates"; }
 
