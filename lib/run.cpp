@@ -250,19 +250,41 @@ RunState Simulation::run() {
   return state_;
 }
 
+namespace {
+// The energy ledger's columns of the step log and their totals in /run
+// (docs/collide.md, "The energy ledger"): one table for the writer and the
+// reader. `total` names the EnergyLedger field (null: a log column only).
+struct LedgerColumn {
+  const char* name;
+  const char* units;
+  double LogRow::*row;
+  double EnergyLedger::*total;
+};
+double& field(LogRow& r, const LedgerColumn& c) { return c.total ? r.work.*c.total : r.*c.row; }
+double field(const LogRow& r, const LedgerColumn& c) { return c.total ? r.work.*c.total : r.*c.row; }
+const LedgerColumn kLedgerColumns[] = {
+    {"elastic_energy", "J", &LogRow::elastic_energy, nullptr},
+    {"work_viscosity", "J", nullptr, &EnergyLedger::work_viscosity},
+    {"work_plastic_compaction", "J", nullptr, &EnergyLedger::work_compaction},
+    {"work_plastic_tension", "J", nullptr, &EnergyLedger::work_tension},
+    {"work_plastic_shear", "J", nullptr, &EnergyLedger::work_shear},
+    {"work_shear_modulus", "J", nullptr, &EnergyLedger::work_modulus},
+    {"work_artificial_stress", "J", nullptr, &EnergyLedger::work_art_stress},
+    {"energy_residual", "J", &LogRow::energy_residual, nullptr},
+    {"energy_error", "1", &LogRow::energy_error, nullptr},
+};
+}  // namespace
+
 void write_run_state(hid_t file, const RunState& s, const std::string& physics) {
   h5::Handle g = h5::create_group(file, "log");
   const std::size_t n = s.log.size();
   std::vector<std::int64_t> step(n), yielded(n);
   std::vector<double> time(n), dt(n), ke(n), mom(3 * n), rmin(n), rmax(n);
-  std::vector<double> el(n), wv(n), wc(n), wt(n), ws(n), wm(n), wa(n), res(n), err(n);
   for (std::size_t i = 0; i < n; ++i) {
     const LogRow& r = s.log[i];
     step[i] = r.step, yielded[i] = r.yielded, time[i] = r.time, dt[i] = r.dt, ke[i] = r.kinetic_energy;
     for (int d = 0; d < 3; ++d) mom[3 * i + d] = r.momentum[d];
     rmin[i] = r.density_min, rmax[i] = r.density_max;
-    el[i] = r.elastic_energy, wv[i] = r.work.work_viscosity, wc[i] = r.work.work_compaction;
-    wt[i] = r.work.work_tension, ws[i] = r.work.work_shear, wm[i] = r.work.work_modulus, wa[i] = r.work.work_art_stress, res[i] = r.energy_residual, err[i] = r.energy_error;
   }
   h5::write(g, "step", step, "1");
   h5::write(g, "time", time, "s");
@@ -272,15 +294,11 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   h5::write(g, "density_min", rmin, "kg/m^3");
   h5::write(g, "density_max", rmax, "kg/m^3");
   h5::write(g, "n_yielded", yielded, "1");
-  h5::write(g, "elastic_energy", el, "J");
-  h5::write(g, "work_viscosity", wv, "J");
-  h5::write(g, "work_plastic_compaction", wc, "J");
-  h5::write(g, "work_plastic_tension", wt, "J");
-  h5::write(g, "work_plastic_shear", ws, "J");
-  h5::write(g, "work_shear_modulus", wm, "J");
-  h5::write(g, "work_artificial_stress", wa, "J");
-  h5::write(g, "energy_residual", res, "J");
-  h5::write(g, "energy_error", err, "1");
+  std::vector<double> column(n);
+  for (const LedgerColumn& c : kLedgerColumns) {
+    for (std::size_t i = 0; i < n; ++i) column[i] = field(s.log[i], c);
+    h5::write(g, c.name, column, c.units);
+  }
 
   h5::Handle c = h5::create_group(file, "census");
   const std::size_t m = s.census.size();
@@ -309,12 +327,8 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   h5::set_attr(run, "seconds_rates", s.seconds_rates);
   h5::set_attr(run, "seconds_update", s.seconds_update);
   h5::set_attr(run, "interactions", s.interactions);
-  h5::set_attr(run, "work_viscosity", s.ledger.work_viscosity);
-  h5::set_attr(run, "work_plastic_compaction", s.ledger.work_compaction);
-  h5::set_attr(run, "work_plastic_tension", s.ledger.work_tension);
-  h5::set_attr(run, "work_plastic_shear", s.ledger.work_shear);
-  h5::set_attr(run, "work_shear_modulus", s.ledger.work_modulus);
-  h5::set_attr(run, "work_artificial_stress", s.ledger.work_art_stress);
+  for (const LedgerColumn& col : kLedgerColumns)
+    if (col.total) h5::set_attr(run, col.name, s.ledger.*col.total);
 }
 
 RunState read_run_state(const std::string& path) {
@@ -330,24 +344,18 @@ RunState read_run_state(const std::string& path) {
   h5::read(f, "/log/momentum", mom, path);
   h5::read(f, "/log/density_min", rmin, path);
   h5::read(f, "/log/density_max", rmax, path);
-  std::vector<double> el, wv, wc, wt, ws, wm, wa, res, err;
-  h5::read(f, "/log/elastic_energy", el, path);
-  h5::read(f, "/log/work_viscosity", wv, path);
-  h5::read(f, "/log/work_plastic_compaction", wc, path);
-  h5::read(f, "/log/work_plastic_tension", wt, path);
-  h5::read(f, "/log/work_plastic_shear", ws, path);
-  h5::read(f, "/log/work_shear_modulus", wm, path);
-  h5::read(f, "/log/work_artificial_stress", wa, path);
-  h5::read(f, "/log/energy_residual", res, path);
-  h5::read(f, "/log/energy_error", err, path);
   for (std::size_t i = 0; i < step.size(); ++i) {
     LogRow r;
     r.step = step[i], r.yielded = yielded[i], r.time = time[i], r.dt = dt[i], r.kinetic_energy = ke[i];
     for (int d = 0; d < 3; ++d) r.momentum[d] = mom[3 * i + d];
     r.density_min = rmin[i], r.density_max = rmax[i];
-    r.elastic_energy = el[i], r.work = {wv[i], wc[i], wt[i], ws[i], wm[i], wa[i]};
-    r.energy_residual = res[i], r.energy_error = err[i];
     s.log.push_back(r);
+  }
+  std::vector<double> column;
+  for (const LedgerColumn& c : kLedgerColumns) {
+    h5::read(f, std::string("/log/") + c.name, column, path);
+    if (column.size() != s.log.size()) throw Error(std::string("/log/") + c.name + " has another length than /log/step", path);
+    for (std::size_t i = 0; i < column.size(); ++i) field(s.log[i], c) = column[i];
   }
   std::vector<double> ct, ml;
   std::vector<std::int64_t> nf, nl, ns, n1;
@@ -368,12 +376,8 @@ RunState read_run_state(const std::string& path) {
   s.seconds_rates = h5::get_attr_double(run, "seconds_rates", path);
   s.seconds_update = h5::get_attr_double(run, "seconds_update", path);
   s.interactions = h5::get_attr_double(run, "interactions", path);
-  s.ledger.work_viscosity = h5::get_attr_double(run, "work_viscosity", path);
-  s.ledger.work_compaction = h5::get_attr_double(run, "work_plastic_compaction", path);
-  s.ledger.work_tension = h5::get_attr_double(run, "work_plastic_tension", path);
-  s.ledger.work_shear = h5::get_attr_double(run, "work_plastic_shear", path);
-  s.ledger.work_modulus = h5::get_attr_double(run, "work_shear_modulus", path);
-  s.ledger.work_art_stress = h5::get_attr_double(run, "work_artificial_stress", path);
+  for (const LedgerColumn& c : kLedgerColumns)
+    if (c.total) s.ledger.*c.total = h5::get_attr_double(run, c.name, path);
   return s;
 }
 
