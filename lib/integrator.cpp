@@ -80,11 +80,17 @@ void Integrator::freeze_kinematic(const Particles& p, Rates& k) const {
 
 namespace {
 double seconds_since(double t0) { return omp_get_wtime() - t0; }
-// A serial sum: the same bits for any number of threads.
+// A sum in a fixed order, the same bits for any number of threads: eight
+// interleaved partial sums (which the compiler keeps in one vector register),
+// added in a fixed tree, then the tail.
 double serial_sum(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return s;
+  double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  const std::size_t n = v.size(), n8 = n / 8 * 8;
+  for (std::size_t i = 0; i < n8; i += 8)
+    for (int k = 0; k < 8; ++k) s[k] += v[i + k];
+  double total = ((s[0] + s[4]) + (s[2] + s[6])) + ((s[1] + s[5]) + (s[3] + s[7]));
+  for (std::size_t i = n8; i < n; ++i) total += v[i];
+  return total;
 }
 }  // namespace
 

@@ -42,16 +42,15 @@ class SolverImpl final : public Solver {
       // rates or at this commit). (Not (1 - f^2) E_s of the limited trial
       // state: the rates already saw the limited S, so the trial's excess
       // over the yield surface was never paid for by the kinetic energy.)
-      const double dissipated = ledger->pressure_work[a] - (law_.bulk_energy_at(p, a) - ledger->bulk_before[a]);
-      // (bulk_energy_at is evaluated twice, here and below: the compiler
-      // shares it, the particle's state being the same.)
+      const double bulk_end = law_.bulk_energy_at(p, a);
+      const double dissipated = ledger->pressure_work[a] - (bulk_end - ledger->bulk_before[a]);
       ledger->compaction[a] = o.regime == Regime::Compaction ? dissipated : 0.0;
       ledger->tension[a] = o.regime == Regime::Tension ? dissipated : 0.0;
       const double g = law_.shear_compliance_at(p, a), g0 = ledger->compliance_before[a];
       const double modulus = -(g - g0) * 0.5 * (shear_square + ledger->shear_square_before[a]);
       ledger->modulus[a] = modulus;
       const bool limited = o.shear_factor < 1.0 || ledger->shear_limited[a] > 0;
-      const double shear_square_end = stress_square(S), bulk_end = law_.bulk_energy_at(p, a);
+      const double shear_square_end = stress_square(S);
       const double shear_change = shear_square_end * g - ledger->shear_square_before[a] * g0;
       ledger->shear[a] = limited ? ledger->shear_work[a] - shear_change - modulus : 0.0;
       // The end of this step is the start of the next (StepLedger).
