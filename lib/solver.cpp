@@ -64,21 +64,21 @@ class SolverImpl final : public Solver {
     ledger.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
-      double S[6];
-      for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
       ledger.bulk_before[a] = law_.bulk_energy_at(p, a);
-      ledger.shear_square_before[a] = stress_square(S);
+      ledger.shear_square_before[a] = stress_square_at(p, a);
       ledger.compliance_before[a] = law_.shear_compliance_at(p, a);
     }
   }
   double elastic_energy(const Particles& p) const override {
     double e = 0;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-      double S[6];
-      for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
-      e += law_.bulk_energy_at(p, a) + stress_square(S) * law_.shear_compliance_at(p, a);
-    }
+    for (std::size_t a = 0; a < p.size(); ++a)
+      e += law_.bulk_energy_at(p, a) + stress_square_at(p, a) * law_.shear_compliance_at(p, a);
     return e;
+  }
+  static double stress_square_at(const Particles& p, std::size_t a) {
+    double S[6];
+    for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
+    return stress_square(S);
   }
   void prepare(Particles& p) const override { law_.init_history(p); }
   bool xsph() const override { return Xsph; }

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "cell_grid.hpp"
-#include "lattice.hpp"
+#include "lattice_block.hpp"
 #include "material.hpp"
 #include "rng.hpp"
 #include "sph_material.hpp"
@@ -18,17 +18,12 @@ using namespace dustsph;
 
 namespace {
 
-constexpr double kDx = 1e-3, kH = 3.75e-3, kRhoS = 2000, kPhi = 0.35;
+using namespace test_block;
 
 PorousLaw porous_law() { return PorousLaw{PorousMaterial(PorousParams{}), kRhoS, true}; }
 
 Particles jittered_block(int n_side, double jitter) {
-  Particles p;
-  BodyState s;
-  s.mass = kPhi * kRhoS * kDx * kDx * kDx;
-  s.density = kPhi * kRhoS;
-  s.phi0 = kPhi;
-  add_box(p, {0, 0, 0}, {n_side * kDx, n_side * kDx, n_side * kDx}, kDx, s);
+  Particles p = lattice_block(n_side);
   Rng rng(7);
   for (std::size_t a = 0; a < p.size(); ++a)
     for (int d = 0; d < 3; ++d) p.pos[d][a] += jitter * kDx * (rng.uniform() - 0.5);

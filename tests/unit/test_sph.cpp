@@ -9,6 +9,7 @@
 #include "cell_grid.hpp"
 #include "kernel.hpp"
 #include "lattice.hpp"
+#include "lattice_block.hpp"
 #include "material.hpp"
 #include "reference_rates.hpp"
 #include "rng.hpp"
@@ -20,17 +21,7 @@ using namespace dustsph;
 
 namespace {
 
-constexpr double kDx = 1e-3, kH = 3.75e-3, kRhoS = 2000, kPhi = 0.35;
-
-Particles lattice_block(int n_side) {
-  Particles p;
-  BodyState s;
-  s.mass = kPhi * kRhoS * kDx * kDx * kDx;
-  s.density = kPhi * kRhoS;
-  s.phi0 = kPhi;
-  add_box(p, {0, 0, 0}, {n_side * kDx, n_side * kDx, n_side * kDx}, kDx, s);
-  return p;
-}
+using namespace test_block;
 
 // The particle nearest the origin: far from the free surfaces.
 std::size_t centre(const Particles& p) {
