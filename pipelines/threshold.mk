@@ -111,6 +111,14 @@ th_args_half_s0_avcl := --lo 8 --hi 14 --tol 2
 # The rows without the switch were bisected between 14 and 26 m/s at half resolution.
 $(foreach r,half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heun half_s0_lfavclassical,\
   $(eval th_args_$(r) := --lo 14 --hi 26))
+# The switches of the group scene alone and the group scene at half
+# resolution, bracketed like the rows they differ from: each switch on the
+# default between 10 and 18 m/s (the default: 12/13 to 15/17), on noswitch and
+# the group scene between 14 and 26 m/s (noswitch: 16/17 to 21/22).
+$(foreach s,0 0.02 0.05,$(foreach v,ownweight gated yieldmodulus gradall consistent,\
+  $(eval th_args_half_s$(s)_$(v) := --lo 10 --hi 18)))
+$(foreach s,0 0.02 0.05,$(foreach v,nsownweight nsgated nsyieldmodulus nsgradall group,\
+  $(eval th_args_half_s$(s)_$(v) := --lo 14 --hi 26)))
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
 th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 
