@@ -194,7 +194,10 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   const bool xsph = solver_->xsph();
   // The first step (or one after a change of the particle set) evaluates
   // the rates at the current state.
-  if (!carried_ || k1_.drho.size() != n) stage(p, k1_, true, r);
+  if (!carried_ || k1_.drho.size() != n) {
+    k1_.av_step = 0.0;
+    stage(p, k1_, true, r);
+  }
 
   double t0 = omp_get_wtime();
   const double dt = choose_dt(p, k1_, dt_limit);
@@ -232,6 +235,7 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   if (ip_.plastic_each_stage) solver_->commit(p);
   r.seconds_update += seconds_since(t0);
 
+  k1_.av_step = dt;  // a time-dependent viscosity coefficient advances over this step
   stage(p, k1_, true, r);
 
   t0 = omp_get_wtime();

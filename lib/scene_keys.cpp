@@ -89,11 +89,18 @@ const std::vector<KeySpec>& Scene::keys() {
        "smoothing length h = kernel support radius (MODEL.md Sect. 4)"},
       {"sph.alpha", KeyType::Real, "1.0", "", 0, inf, false, true, "", "1", "artificial viscosity alpha (0: off)"},
       {"sph.beta", KeyType::Real, "2.0", "", 0, inf, false, true, "", "1", "artificial viscosity beta"},
-      {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged", "",
+      {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged|morris_monaghan", "",
        "artificial viscosity scaled by Balsara's switch |div v|/(|div v| + |curl v|) (docs/outcome.md), from the "
        "previous step's velocity gradient (balsara_lagged, the default: no pass of its own; leapfrog only; "
        "docs/collide.md), from a pass of its own on the current velocities (balsara: also with Heun's scheme), "
+       "by a coefficient of each particle that converging flow raises towards sph.alpha and that decays to "
+       "sph.av_alpha_min elsewhere (morris_monaghan, Morris & Monaghan 1997; leapfrog only; docs/collide.md), "
        "or everywhere (none)"},
+      {"sph.av_alpha_min", KeyType::Real, "0.1", "", 0, inf, false, true, "", "1",
+       "morris_monaghan: the floor of each particle's viscosity coefficient alpha_a (and its start value); "
+       "beta_a = sph.beta alpha_a / sph.alpha"},
+      {"sph.av_decay_length", KeyType::Real, "0.2", "", 0, inf, true, true, "", "1",
+       "morris_monaghan: l of the decay time tau_a = h / (l c_a) of alpha_a towards sph.av_alpha_min"},
       {"sph.av_sound_speed", KeyType::String, "\"bulk\"", "", 0, 0, false, false, "bulk|tangent", "",
        "sound speed of the artificial viscosity: bulk sqrt(K/rho), or on a plastic path of Eq. 9 its own "
        "sqrt(|dSigma/dphi|/rho_s) (or dT/dphi); porous model only"},

@@ -85,8 +85,10 @@ class SolverImpl final : public Solver {
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
            (Xsph ? ", XSPH" : "") + (Correct ? (params_.correct_all ? ", every kernel gradient corrected" : ", corrected velocity gradient") : "") +
-           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? ", Balsara switch" : "") +
-           (Switch && params_.lagged_switch ? " (lagged by one step)" : "") +
+           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? (params_.time_dependent_av ? ", time-dependent viscosity coefficient (Morris & Monaghan)"
+                                                  : params_.lagged_switch ? ", Balsara switch (lagged by one step)"
+                                                                          : ", Balsara switch")
+                   : "") +
            (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "");
   }
 
@@ -142,12 +144,25 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   // evaluation to the next, which only the leapfrog's one evaluation a step
   // defines (Heun's two would each lag the other).
   // Without viscosity there is no switch, and no factor to carry.
-  sp.lagged_switch = scene.string("sph.av_switch") == "balsara_lagged" && (sp.alpha > 0 || sp.beta > 0);
+  // The time-dependent coefficient is carried the same way, and advanced
+  // over each leapfrog step.
+  const std::string sw = scene.string("sph.av_switch");
+  sp.time_dependent_av = sw == "morris_monaghan" && (sp.alpha > 0 || sp.beta > 0);
+  sp.lagged_switch = (sw == "balsara_lagged" || sp.time_dependent_av) && (sp.alpha > 0 || sp.beta > 0);
   if (sp.lagged_switch && scene.string("integrator.scheme") != "leapfrog")
-    throw Error("sph.av_switch = \"balsara_lagged\" (the default) needs integrator.scheme = \"leapfrog\"; with "
-                "integrator.scheme = \"" + scene.string("integrator.scheme") +
+    throw Error("sph.av_switch = \"" + sw + "\"" + (sw == "balsara_lagged" ? " (the default)" : "") +
+                    " needs integrator.scheme = \"leapfrog\"; with integrator.scheme = \"" +
+                    scene.string("integrator.scheme") +
                     "\" set sph.av_switch = \"balsara\" (the switch's own pass) or \"none\"",
                 scene.location_of({"sph.av_switch", "integrator.scheme"}));
+  if (sp.time_dependent_av) {
+    sp.av_factor_min = scene.real("sph.av_alpha_min") / sp.alpha;
+    sp.av_decay_length = scene.real("sph.av_decay_length");
+    if (!(sp.alpha > 0) || sp.av_factor_min > 1.0)
+      throw Error("sph.av_switch = \"morris_monaghan\" needs 0 <= sph.av_alpha_min <= sph.alpha (the floor and the "
+                  "top of each particle's coefficient)",
+                  scene.location_of({"sph.av_alpha_min", "sph.alpha"}));
+  }
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.location_of({"sph.artificial_stress", "sph.smoothing_length"}));
   const std::string model = scene.string("material.model");

@@ -66,6 +66,12 @@ struct SphParams {
   // Balsara's factors from the previous evaluation (Rates::av_switch) rather
   // than from a pass of their own (sph.av_switch = "balsara_lagged").
   bool lagged_switch = false;
+  // With the lagged switch: the factor f_a = alpha_a / alpha is a
+  // time-dependent coefficient of each particle (sph.av_switch =
+  // "morris_monaghan", time_dependent_factor) instead of Balsara's, with its
+  // floor f_min = sph.av_alpha_min / alpha and decay length l.
+  bool time_dependent_av = false;
+  double av_factor_min = 0.1, av_decay_length = 0.2;
   // The vector pair loop where it covers the scene's terms (vector_pairs());
   // false runs the generic loop, the reference of the unit tests.
   bool vector_pairs = true;
@@ -95,6 +101,10 @@ struct Rates {
   // velocity gradient, the factor of the next evaluation. The integrator
   // permutes it with the particles and carries it through a checkpoint.
   std::vector<double> av_switch;
+  // Time-dependent viscosity only: the step [s] over which this evaluation
+  // advances each factor (set by the integrator before the evaluation; 0 at
+  // the first, which starts every factor at its floor).
+  double av_step = 0;
   // The energy ledger's powers of each particle [W] (docs/collide.md):
   // the pressure's work on its volume, p (m/rho^2) d rho/dt, and its half of
   // the artificial viscosity's dissipation,
@@ -354,6 +364,25 @@ inline double balsara_factor(double div, double curl_x, double curl_y, double cu
   return adiv / (adiv + acurl + 1e-4 * c / h);
 }
 
+// A time-dependent viscosity coefficient alpha_a of each particle (Morris &
+// Monaghan 1997, with the source bounded by alpha as Rosswog et al. 2000 do),
+// as the factor f_a = alpha_a / alpha of the viscosity (beta with it):
+//   df/dt = -(f - f_min) / tau + S (1 - f),  tau = h / (l c),  S = max(-div v, 0),
+// so that converging flow (the compaction front) raises the coefficient to
+// alpha within a few 1/S, and it decays to the floor over tau, l = 0.2 by
+// default (five sound crossings of h), where the flow diverges or shears
+// (the rebound). Over a step dt with tau and S frozen the equation is linear
+// in f, solved exactly: f moves towards f_eq = (f_min/tau + S) / (1/tau + S)
+// by the fraction 1 - exp(-dt (1/tau + S)), and stays in [f_min, 1] for any
+// dt (no stiff limit). [f, f_min: 1; div: 1/s; c: m/s; h: m; dt: s]
+inline double time_dependent_factor(double f, double div, double c, double h, double f_min, double l, double dt) {
+  const double decay = l * c / h, source = std::max(-div, 0.0);
+  const double rate = decay + source;
+  if (!(rate > 0.0)) return f;
+  const double f_eq = (decay * f_min + source) / rate;
+  return f - (f_eq - f) * std::expm1(-rate * dt);  // f exactly at dt = 0
+}
+
 // Balsara's (1995) factor f_a for every particle from the raw SPH velocity
 // gradient of MODEL.md Sect. 4 (a gather pass of its own, before the pair loop
 // of evaluate_rates, since the pair loop needs f_b of every neighbour). Only
@@ -518,6 +547,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   if (Switch) {
     if (lagged && out.av_switch.size() == n)
       s.av_switch.swap(out.av_switch);
+    else if (sp.time_dependent_av)
+      s.av_switch.assign(n, sp.av_factor_min);
     else
       balsara_factors(p, grid, reach, sp.h, s);
   }
@@ -699,7 +730,13 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     G0 = G[0], G4 = G[4], G8 = G[8], G1 = G[1], G2 = G[2], G3 = G[3], G5 = G[5], G6 = G[6], G7 = G[7];
     // The next evaluation's factor (lagged switch), from the raw gradient:
     // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
-    if (lagged) out.av_switch[a] = balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
+    // With the time-dependent coefficient, the factor of this evaluation
+    // advanced over the integrator's step with this evaluation's div v.
+    if (lagged)
+      out.av_switch[a] = sp.time_dependent_av
+                             ? time_dependent_factor(swa, G0 + G4 + G8, ca, h, sp.av_factor_min, sp.av_decay_length,
+                                                     out.av_step)
+                             : balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
     if (Correct && !sp.correct_all) correct_gradient(M0, M1, M2, M3, M4, M5, G);
     out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
     if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,

@@ -79,6 +79,10 @@ th_set_nsgradall     := $(TH_NOSWITCH) $(th_set_gradall)
 # paper.toml: the four conventions and the viscosity everywhere, alpha 1, beta 2.
 th_set_group := $(TH_NOSWITCH) --set sph.alpha=1 --set sph.beta=2 $(th_set_gated) $(th_set_yieldmodulus) \
                 $(th_set_gradall) $(th_set_ownweight)
+# A time-dependent viscosity coefficient instead of Balsara's switch (Morris
+# & Monaghan 1997, docs/collide.md): alpha_a rises to alpha = 1 in converging
+# flow and decays to 0.1 over h/(0.2 c) elsewhere.
+th_set_mm := --set sph.av_switch=morris_monaghan
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
@@ -119,6 +123,9 @@ $(foreach s,0 0.02 0.05,$(foreach v,ownweight gated yieldmodulus gradall consist
   $(eval th_args_half_s$(s)_$(v) := --lo 10 --hi 18)))
 $(foreach s,0 0.02 0.05,$(foreach v,nsownweight nsgated nsyieldmodulus nsgradall group,\
   $(eval th_args_half_s$(s)_$(v) := --lo 14 --hi 26)))
+# The time-dependent viscosity at half resolution between 8 and 20 m/s (at
+# quarter resolution 17/20 homogeneous and 13/15 at phi_sigma 0.05).
+$(foreach s,0 0.02 0.05,$(eval th_args_half_s$(s)_mm := --lo 8 --hi 20))
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
 th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 

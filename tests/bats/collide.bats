@@ -359,3 +359,40 @@ PY
   assert_output --partial 'set sph.av_switch = "balsara"'
   assert_file_not_exists heun.h5
 }
+
+@test "the time-dependent viscosity (morris_monaghan): says so, same bits on 1 and 2 threads, resumes bit for bit, factors in [floor, 1] that the impact raises, leapfrog only" {
+  make_input
+  MM=(--set sph.av_switch=morris_monaghan)
+  run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${MM[@]}"
+  assert_success
+  assert_output --partial "time-dependent viscosity coefficient (Morris & Monaghan)"
+  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${MM[@]}"
+  run h5diff one.h5 two.h5 /particles
+  assert_success
+  # Other physics than the default's lagged switch.
+  collide in.h5 -o default.h5 --quiet
+  run h5diff -q one.h5 default.h5 /particles/velocity
+  assert_failure
+  run --separate-stderr collide in.h5 -o part.h5 --quiet "${MM[@]}" --set run.max_steps=7
+  assert_success
+  run $PY - <<'PY'
+import h5py
+f = h5py.File("part.checkpoint.h5")
+s = f["integrator/av_switch"][:]
+# The floor 0.1 (sph.av_alpha_min / sph.alpha) and the top 1; the converging
+# flow of the impact has raised some factors above the floor.
+assert (s >= 0.1 - 1e-12).all() and (s <= 1.0).all(), (s.min(), s.max())
+assert s.max() > 0.101, s.max()
+PY
+  assert_success
+  run collide in.h5 -o part.h5 --quiet "${MM[@]}" --resume
+  assert_success
+  run h5diff one.h5 part.h5 /particles
+  assert_success
+  run collide in.h5 -o heun.h5 --quiet "${MM[@]}" --set integrator.scheme=heun
+  assert_failure 1
+  assert_output --partial 'sph.av_switch = "morris_monaghan" needs integrator.scheme = "leapfrog"'
+  run collide in.h5 -o floor.h5 --quiet "${MM[@]}" --set sph.av_alpha_min=2
+  assert_failure 1
+  assert_output --partial "sph.av_alpha_min <= sph.alpha"
+}

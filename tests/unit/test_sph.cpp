@@ -304,6 +304,78 @@ TEST(SphRates, LaggedSwitchFactorIsThePassFactorOfTheSameState) {
   EXPECT_GT(gap_own, 1e-4 * scale);        // and the two sets of factors give other rates
 }
 
+TEST(SphRates, TimeDependentFactorSolvesItsEquationExactly) {
+  // df/dt = -(f - f_min)/tau + S (1 - f) with tau = h/(l c), S = max(-div v, 0):
+  // against a fine explicit integration (RK4, 1e5 steps) of the same equation.
+  const double h = 0.02, c = 30.0, l = 0.2, f_min = 0.1;
+  const auto rk4 = [&](double f, double div, double dt) {
+    const double decay = l * c / h, S = std::max(-div, 0.0);
+    const auto rhs = [&](double g) { return -decay * (g - f_min) + S * (1.0 - g); };
+    const int n = 100000;
+    const double k = dt / n;
+    for (int i = 0; i < n; ++i) {
+      const double k1 = rhs(f), k2 = rhs(f + 0.5 * k * k1), k3 = rhs(f + 0.5 * k * k2), k4 = rhs(f + k * k3);
+      f += k / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return f;
+  };
+  for (double div : {-2000.0, -50.0, 0.0, 300.0})
+    for (double f0 : {0.1, 0.55, 1.0})
+      EXPECT_NEAR(time_dependent_factor(f0, div, c, h, f_min, l, 4e-3), rk4(f0, div, 4e-3), 1e-10) << div << " " << f0;
+  // Converging flow raises the factor towards 1, diverging flow lets it decay
+  // towards the floor with the time tau = h/(l c) (here 3.33 ms).
+  EXPECT_GT(time_dependent_factor(0.1, -2000.0, c, h, f_min, l, 1e-3), 0.8);
+  const double tau = h / (l * c);
+  EXPECT_NEAR(time_dependent_factor(1.0, 500.0, c, h, f_min, l, tau), f_min + (1 - f_min) * std::exp(-1.0), 1e-12);
+  // A stiff step (dt far beyond 1/S and tau) lands on the equilibrium, inside [f_min, 1].
+  const double S = 1e6, eq = (l * c / h * f_min + S) / (l * c / h + S);
+  EXPECT_NEAR(time_dependent_factor(0.1, -S, c, h, f_min, l, 1.0), eq, 1e-15);
+  EXPECT_NEAR(time_dependent_factor(0.1, 0.0, c, h, f_min, l, 1e3), f_min, 1e-16);
+  EXPECT_EQ(time_dependent_factor(0.7, -10.0, c, h, f_min, l, 0.0), 0.7);  // no step, no change
+}
+
+TEST(SphRates, TimeDependentFactorsStartAtTheFloorAndAdvanceOverTheStep) {
+  // The first evaluation applies the floor everywhere; each evaluation leaves
+  // the factor it applied, advanced over Rates::av_step with its own div v.
+  Rng rng(9);
+  Particles p = lattice_block(10);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) {
+      p.pos[d][a] += 0.2 * kDx * (rng.uniform() - 0.5);
+      p.vel[d][a] = -150.0 * p.pos[d][a] + 0.5 * (rng.uniform() - 0.5);  // converging: div v ~ -450/s
+    }
+  ElasticLaw law{1e5, 5e4, kRhoS};
+  SphParams sp;
+  sp.h = kH, sp.dx = kDx, sp.lagged_switch = true, sp.time_dependent_av = true;
+  sp.av_factor_min = 0.1, sp.av_decay_length = 0.2;
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  StageScratch s;
+  Rates r;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, sp, s, r);
+  for (std::size_t a = 0; a < p.size(); ++a) ASSERT_EQ(s.av_switch[a], 0.1);  // applied: the floor
+  for (std::size_t a = 0; a < p.size(); ++a) ASSERT_EQ(r.av_switch[a], 0.1);  // av_step 0: unchanged
+  r.av_step = 2e-3;
+  Rates first = r;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, true>(p, grid, 2, law, sp, s, r);
+  const std::size_t a = centre(p);
+  // The gradient's trace at a, from the unswitched rates of the same state
+  // (-drho/rho = div v), and the factor that follows from it.
+  const double div = -r.drho[a] / p.density[a];
+  EXPECT_LT(div, -300.0);
+  EXPECT_NEAR(r.av_switch[a], time_dependent_factor(0.1, div, std::sqrt(1e5 / p.density[a]), kH, 0.1, 0.2, 2e-3),
+              1e-12);
+  EXPECT_GT(r.av_switch[a], 0.3);  // well above the floor after S dt ~ 0.9
+  // The applied factor scales the viscosity's dissipation: at the floor it is
+  // a tenth of the full coefficient's.
+  SphParams full = sp;
+  full.lagged_switch = false, full.time_dependent_av = false;
+  StageScratch s_full;
+  Rates r_full;
+  evaluate_rates<ElasticLaw, true, false, false, false, false, false>(p, grid, 2, law, full, s_full, r_full);
+  EXPECT_NEAR(first.power_viscous[a], 0.1 * r_full.power_viscous[a], 1e-9 * std::abs(r_full.power_viscous[a]));
+}
+
 TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
   // The branch-free (and, with AVX-512, vector) selection keeps exactly the
   // candidates with r^2 < h^2, a itself among them, in candidate order, for runs whose
