@@ -137,7 +137,8 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                  quarter_s0_noise quarter_s0_b5mm half_s0_noise quarter_s0_avcl quarter_s0_phi0.30 quarter_s0_phi0.40 quarter_s0_phi0.45 half_s0_avcl \
                  half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heun half_s0_av0.1 half_s0_lfbalsara half_s0_lfavclassical \
                  quarter_s0_lagged half_s0_lagged full_s0_lagged \
-                 quarter_s0_consistent quarter_s0.05_consistent quarter_s0_group quarter_s0.05_group
+                 quarter_s0_consistent quarter_s0.05_consistent quarter_s0_group quarter_s0.05_group \
+                 half_s0_gated
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
