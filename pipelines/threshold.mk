@@ -83,6 +83,8 @@ th_set_group := $(TH_NOSWITCH) --set sph.alpha=1 --set sph.beta=2 $(th_set_gated
 # & Monaghan 1997, docs/collide.md): alpha_a rises to alpha = 1 in converging
 # flow and decays to 0.1 over h/(0.2 c) elsewhere.
 th_set_mm := --set sph.av_switch=morris_monaghan
+# and with the energy-consistent pair of weights (consistent, above).
+th_set_mmconsistent := $(th_set_mm) $(th_set_consistent)
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
@@ -138,7 +140,7 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                  half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heun half_s0_av0.1 half_s0_lfbalsara half_s0_lfavclassical \
                  quarter_s0_lagged half_s0_lagged full_s0_lagged \
                  quarter_s0_consistent quarter_s0.05_consistent quarter_s0_group quarter_s0.05_group \
-                 half_s0_gated
+                 half_s0_gated half_s0.05_gated
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
