@@ -122,6 +122,7 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
     p.permute(grid_.order(), scratch_);
     if (ip_.leapfrog) permute_half_step(grid_.order());
     if (k.av_switch.size() == p.size()) permute_array(k.av_switch, grid_.order(), scratch_);
+    if (k.av_coefficient.size() == p.size()) permute_array(k.av_coefficient, grid_.order(), scratch_);
     grid_.mark_permuted();
   }
   r.seconds_search += seconds_since(t0);
@@ -140,7 +141,7 @@ StepResult Integrator::step(Particles& p, double dt_limit) {
 namespace {
 // The arrays of a set of rates that the leapfrog carries, with their units.
 template <class R, class V>
-std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch, bool art_stress) {
+std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch, bool art_stress, bool coefficient) {
   std::vector<CarriedArray<V>> out;
   const char* axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) out.push_back({std::string("dvel_") + axis[d], "m/s^2", &k.dvel[d]});
@@ -155,6 +156,7 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch,
   out.push_back({"stress_scale", "1", &k.stress_scale});
   if (art_stress) out.push_back({"power_art_stress", "W", &k.power_art_stress});
   if (lagged_switch) out.push_back({"av_switch", "1", &k.av_switch});
+  if (coefficient) out.push_back({"av_coefficient", "1", &k.av_coefficient});
   return out;
 }
 }  // namespace
@@ -162,7 +164,7 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch,
 std::vector<CarriedArray<const std::vector<double>>> Integrator::carried() const {
   if (!carried_) return {};
   return carried_arrays<const Rates, const std::vector<double>>(k1_, solver_->xsph(), solver_->params().lagged_switch,
-                                                                art_stress());
+                                                                art_stress(), solver_->params().time_dependent_balsara);
 }
 
 bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
@@ -172,14 +174,18 @@ bool Integrator::restore_carried(const std::vector<std::pair<std::string, std::v
   if (!ip_.leapfrog) return false;
   const bool lagged = solver_->params().lagged_switch;
   k1_.resize(n, solver_->xsph());
+  const bool coefficient = solver_->params().time_dependent_balsara;
   if (lagged) k1_.av_switch.resize(n);
+  if (coefficient) k1_.av_coefficient.resize(n);
   if (art_stress()) k1_.resize_art_stress(n);
-  for (const auto& c : carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph(), lagged, art_stress())) {
+  for (const auto& c :
+       carried_arrays<Rates, std::vector<double>>(k1_, solver_->xsph(), lagged, art_stress(), coefficient)) {
     const std::vector<double>* src = nullptr;
     for (const auto& a : arrays)
       if (a.first == c.name) src = &a.second;
     if (!src || src->size() != n) {
       k1_.av_switch.clear();  // the first evaluation then runs the switch's pass
+      k1_.av_coefficient.clear();
       return false;
     }
     *c.data = *src;

@@ -89,12 +89,13 @@ const std::vector<KeySpec>& Scene::keys() {
        "smoothing length h = kernel support radius (MODEL.md Sect. 4)"},
       {"sph.alpha", KeyType::Real, "1.0", "", 0, inf, false, true, "", "1", "artificial viscosity alpha (0: off)"},
       {"sph.beta", KeyType::Real, "2.0", "", 0, inf, false, true, "", "1", "artificial viscosity beta"},
-      {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged|morris_monaghan", "",
+      {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged|morris_monaghan|morris_monaghan_balsara", "",
        "artificial viscosity scaled by Balsara's switch |div v|/(|div v| + |curl v|) (docs/outcome.md), from the "
        "previous step's velocity gradient (balsara_lagged, the default: no pass of its own; leapfrog only; "
        "docs/collide.md), from a pass of its own on the current velocities (balsara: also with Heun's scheme), "
        "by a coefficient of each particle that converging flow raises towards sph.alpha and that decays to "
-       "sph.av_alpha_min elsewhere (morris_monaghan, Morris & Monaghan 1997; leapfrog only; docs/collide.md), "
+       "sph.av_alpha_min elsewhere (morris_monaghan, Morris & Monaghan 1997; leapfrog only; docs/collide.md), by "
+       "that coefficient times the lagged Balsara factor (morris_monaghan_balsara), "
        "or everywhere (none)"},
       {"sph.av_alpha_min", KeyType::Real, "0.1", "", 0, inf, false, true, "", "1",
        "morris_monaghan: the floor of each particle's viscosity coefficient alpha_a (and its start value); "

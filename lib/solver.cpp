@@ -85,7 +85,9 @@ class SolverImpl final : public Solver {
   std::string describe() const override {
     return what_ + (Viscosity ? ", artificial viscosity" : "") + (ArtificialStress ? ", artificial stress" : "") +
            (Xsph ? ", XSPH" : "") + (Correct ? (params_.correct_all ? ", every kernel gradient corrected" : ", corrected velocity gradient") : "") +
-           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? (params_.time_dependent_av ? ", time-dependent viscosity coefficient (Morris & Monaghan)"
+           (MassContinuity ? ", continuity sum_b m_b v_ab.grad W" : "") + (Switch ? (params_.time_dependent_balsara
+                          ? ", time-dependent viscosity coefficient (Morris & Monaghan) times the lagged Balsara switch"
+                      : params_.time_dependent_av ? ", time-dependent viscosity coefficient (Morris & Monaghan)"
                                                   : params_.lagged_switch ? ", Balsara switch (lagged by one step)"
                                                                           : ", Balsara switch")
                    : "") +
@@ -147,7 +149,8 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   // The time-dependent coefficient is carried the same way, and advanced
   // over each leapfrog step.
   const std::string sw = scene.string("sph.av_switch");
-  sp.time_dependent_av = sw == "morris_monaghan" && (sp.alpha > 0 || sp.beta > 0);
+  sp.time_dependent_av = (sw == "morris_monaghan" || sw == "morris_monaghan_balsara") && (sp.alpha > 0 || sp.beta > 0);
+  sp.time_dependent_balsara = sp.time_dependent_av && sw == "morris_monaghan_balsara";
   sp.lagged_switch = (sw == "balsara_lagged" || sp.time_dependent_av) && (sp.alpha > 0 || sp.beta > 0);
   if (sp.lagged_switch && scene.string("integrator.scheme") != "leapfrog")
     throw Error("sph.av_switch = \"" + sw + "\"" + (sw == "balsara_lagged" ? " (the default)" : "") +
@@ -159,7 +162,7 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
     sp.av_factor_min = scene.real("sph.av_alpha_min") / sp.alpha;
     sp.av_decay_length = scene.real("sph.av_decay_length");
     if (!(sp.alpha > 0) || sp.av_factor_min > 1.0)
-      throw Error("sph.av_switch = \"morris_monaghan\" needs 0 <= sph.av_alpha_min <= sph.alpha (the floor and the "
+      throw Error("sph.av_switch = \"" + sw + "\" needs 0 <= sph.av_alpha_min <= sph.alpha (the floor and the "
                   "top of each particle's coefficient)",
                   scene.location_of({"sph.av_alpha_min", "sph.alpha"}));
   }

@@ -72,6 +72,10 @@ struct SphParams {
   // floor f_min = sph.av_alpha_min / alpha and decay length l.
   bool time_dependent_av = false;
   double av_factor_min = 0.1, av_decay_length = 0.2;
+  // With the time-dependent coefficient: the factor applied is the
+  // coefficient times Balsara's (lagged) factor ("morris_monaghan_balsara"),
+  // the coefficient carried of its own (Rates::av_coefficient).
+  bool time_dependent_balsara = false;
   // The vector pair loop where it covers the scene's terms (vector_pairs());
   // false runs the generic loop, the reference of the unit tests.
   bool vector_pairs = true;
@@ -105,6 +109,10 @@ struct Rates {
   // advances each factor (set by the integrator before the evaluation; 0 at
   // the first, which starts every factor at its floor).
   double av_step = 0;
+  // Time-dependent viscosity with Balsara's factor only: the coefficient
+  // f_a = alpha_a / alpha [1] (av_switch is then the product), carried and
+  // permuted as av_switch.
+  std::vector<double> av_coefficient;
   // The energy ledger's powers of each particle [W] (docs/collide.md):
   // the pressure's work on its volume, p (m/rho^2) d rho/dt, and its half of
   // the artificial viscosity's dissipation,
@@ -144,6 +152,7 @@ struct StageScratch {
   std::vector<double> pressure;      // p [Pa], for the ledger's pressure power
   std::vector<double> stress_scale;  // the von Mises factor the rates apply to S (1: none)
   std::vector<double> av_switch;  // Balsara factor f_a (Switch only)
+  std::vector<double> av_coefficient;  // the time-dependent coefficient (with Balsara's factor only)
   std::array<std::vector<double>, 6> C;  // correction matrix C_a = M_a^-1, symmetric (correct_all only)
   NeighbourRecords records;       // the vector pair loop's view of each particle
 };
@@ -545,12 +554,20 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   // switch), or the pass's on the current velocities.
   const bool lagged = Switch && sp.lagged_switch;
   if (Switch) {
-    if (lagged && out.av_switch.size() == n)
+    const bool both = sp.time_dependent_balsara;
+    if (lagged && out.av_switch.size() == n && (!both || out.av_coefficient.size() == n)) {
       s.av_switch.swap(out.av_switch);
-    else if (sp.time_dependent_av)
+      if (both) s.av_coefficient.swap(out.av_coefficient);
+    } else if (sp.time_dependent_av && !both) {
       s.av_switch.assign(n, sp.av_factor_min);
-    else
+    } else {
       balsara_factors(p, grid, reach, sp.h, s);
+      if (both) {  // the coefficient's floor times the pass's factor
+        s.av_coefficient.assign(n, sp.av_factor_min);
+        for (double& f : s.av_switch) f *= sp.av_factor_min;
+      }
+    }
+    if (both) out.av_coefficient.resize(n);
   }
   if (lagged) out.av_switch.resize(n);
   const bool correct_all = Correct && sp.correct_all;
@@ -732,11 +749,21 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
     // With the time-dependent coefficient, the factor of this evaluation
     // advanced over the integrator's step with this evaluation's div v.
-    if (lagged)
-      out.av_switch[a] = sp.time_dependent_av
-                             ? time_dependent_factor(swa, G0 + G4 + G8, ca, h, sp.av_factor_min, sp.av_decay_length,
-                                                     out.av_step)
-                             : balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
+    // With Balsara's factor as well, the coefficient advances of its own
+    // and the factor applied is its product with Balsara's.
+    if (lagged) {
+      if (sp.time_dependent_balsara) {
+        const double coefficient = time_dependent_factor(s.av_coefficient[a], G0 + G4 + G8, ca, h, sp.av_factor_min,
+                                                         sp.av_decay_length, out.av_step);
+        out.av_coefficient[a] = coefficient;
+        out.av_switch[a] = coefficient * balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
+      } else {
+        out.av_switch[a] = sp.time_dependent_av
+                               ? time_dependent_factor(swa, G0 + G4 + G8, ca, h, sp.av_factor_min,
+                                                       sp.av_decay_length, out.av_step)
+                               : balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
+      }
+    }
     if (Correct && !sp.correct_all) correct_gradient(M0, M1, M2, M3, M4, M5, G);
     out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;
     if (Xsph) out.dpos[0][a] = vxa + sp.xsph * wx, out.dpos[1][a] = vya + sp.xsph * wy,

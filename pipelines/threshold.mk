@@ -85,6 +85,8 @@ th_set_group := $(TH_NOSWITCH) --set sph.alpha=1 --set sph.beta=2 $(th_set_gated
 th_set_mm := --set sph.av_switch=morris_monaghan
 # and with the energy-consistent pair of weights (consistent, above).
 th_set_mmconsistent := $(th_set_mm) $(th_set_consistent)
+# and times Balsara's factor (lagged), the limiter of Cullen & Dehnen's form.
+th_set_mmbalsara := --set sph.av_switch=morris_monaghan_balsara
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
@@ -127,7 +129,7 @@ $(foreach s,0 0.02 0.05,$(foreach v,nsownweight nsgated nsyieldmodulus nsgradall
   $(eval th_args_half_s$(s)_$(v) := --lo 14 --hi 26)))
 # The time-dependent viscosity at half resolution between 8 and 20 m/s (at
 # quarter resolution 17/20 homogeneous and 13/15 at phi_sigma 0.05).
-$(foreach s,0 0.02 0.05,$(eval th_args_half_s$(s)_mm := --lo 8 --hi 20))
+$(foreach s,0 0.02 0.05,$(foreach v,mm mmbalsara,$(eval th_args_half_s$(s)_$(v) := --lo 8 --hi 20)))
 # The gradient correction on a 5 m/s grid between 20 and 25 m/s.
 th_args_quarter_s0_gradcorr := --lo 20 --hi 25 --tol 5
 

@@ -396,3 +396,31 @@ PY
   assert_failure 1
   assert_output --partial "sph.av_alpha_min <= sph.alpha"
 }
+
+@test "the time-dependent viscosity with Balsara's factor (morris_monaghan_balsara): says so, same bits on 1 and 2 threads, resumes bit for bit, factor = coefficient times Balsara's" {
+  make_input
+  MB=(--set sph.av_switch=morris_monaghan_balsara)
+  run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${MB[@]}"
+  assert_success
+  assert_output --partial "time-dependent viscosity coefficient (Morris & Monaghan) times the lagged Balsara switch"
+  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${MB[@]}"
+  run h5diff one.h5 two.h5 /particles
+  assert_success
+  collide in.h5 -o mm.h5 --quiet --set sph.av_switch=morris_monaghan
+  run h5diff -q one.h5 mm.h5 /particles/velocity
+  assert_failure
+  run --separate-stderr collide in.h5 -o part.h5 --quiet "${MB[@]}" --set run.max_steps=7
+  assert_success
+  run $PY - <<'PY'
+import h5py
+f = h5py.File("part.checkpoint.h5")
+c, s = f["integrator/av_coefficient"][:], f["integrator/av_switch"][:]
+assert (c >= 0.1 - 1e-12).all() and (c <= 1.0).all() and c.max() > 0.101, (c.min(), c.max())
+assert (s >= 0).all() and (s <= c + 1e-15).all() and (s < c).any(), (s.min(), s.max())
+PY
+  assert_success
+  run collide in.h5 -o part.h5 --quiet "${MB[@]}" --resume
+  assert_success
+  run h5diff one.h5 part.h5 /particles
+  assert_success
+}
