@@ -87,6 +87,7 @@ th_set_mm := --set sph.av_switch=morris_monaghan
 th_set_mmconsistent := $(th_set_mm) $(th_set_consistent)
 # and times Balsara's factor (lagged), the limiter of Cullen & Dehnen's form.
 th_set_mmbalsara := --set sph.av_switch=morris_monaghan_balsara
+th_set_mmbconsistent := $(th_set_mmbalsara) $(th_set_consistent)
 # On the default (the leapfrog with Balsara's switch): the classical
 # viscosity strength as well (alpha = beta = 0.5, see docs/collide.md).
 th_set_avcl     := --set sph.alpha=0.5 --set sph.beta=0.5
