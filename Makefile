@@ -6,7 +6,10 @@ CXX      ?= g++
 WERROR   := $(if $(CI),-Werror,)
 VERSION  := $(shell git describe --always --dirty --tags 2>/dev/null || echo unknown)
 DEPFLAGS  = -MMD -MP
-CPPFLAGS += -Ilib $(patsubst -I%,-isystem %,$(shell pkg-config --cflags hdf5-serial eigen3 gsl 2>/dev/null)) \
+# lib/ in folders by stage, from the bottom up (lib/*/README.md says what
+# each may include); a file names its includes without the folder.
+LIB_DIRS := core setup analysis io sph tool
+CPPFLAGS += $(LIB_DIRS:%=-Ilib/%) $(patsubst -I%,-isystem %,$(shell pkg-config --cflags hdf5-serial eigen3 gsl 2>/dev/null)) \
             -DDUSTSPH_VERSION='"$(VERSION)"'
 CXXFLAGS ?= -O3
 ARCH     ?= -march=native
@@ -25,7 +28,7 @@ CXXFLAGS += $(NO_GATHER)
 CXXFLAGS += -std=c++17 -fopenmp -Wall -Wextra -Wpedantic -Wshadow $(WERROR)
 LDLIBS   += $(shell pkg-config --libs hdf5-serial gsl 2>/dev/null) -fopenmp
 
-LIB_SRC  := $(wildcard lib/*.cpp)
+LIB_SRC  := $(foreach d,$(LIB_DIRS),$(wildcard lib/$(d)/*.cpp))
 LIB_OBJ  := $(LIB_SRC:lib/%.cpp=$(BUILD)/lib/%.o)
 TOOL_SRC := $(wildcard tools/*.cpp)
 TOOLS    := $(TOOL_SRC:tools/%.cpp=$(BINDIR)/%)
@@ -55,7 +58,7 @@ $(BUILD)/tools/%.o: tools/%.cpp
 $(BUILD)/version.stamp: FORCE
 	@mkdir -p $(@D)
 	@echo '$(VERSION)' | cmp -s - $@ || echo '$(VERSION)' > $@
-$(BUILD)/lib/tool.o: $(BUILD)/version.stamp
+$(BUILD)/lib/tool/tool.o: $(BUILD)/version.stamp
 .PHONY: FORCE
 FORCE:
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the key table of docs/scenes.md from the key table compiled
-# into the tools (`bin/mkgrid --list-keys`, lib/scene_keys.cpp): the lines
+# into the tools (`bin/mkgrid --list-keys`, lib/core/scene_keys.cpp): the lines
 # between the BEGIN and END markers are replaced. Run after `make`.
 set -euo pipefail
 cd "$(dirname "$0")/.."

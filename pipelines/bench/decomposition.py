@@ -164,7 +164,7 @@ def main():
     # search, 0.464 forces, 0.032 integration)
     ap.add_argument("--us-owned", type=float, default=0.514e6 / 289812, help="us a step an owned particle, one core")
     ap.add_argument("--us-ghost", type=float, default=0.018e6 / 289812, help="us a step a halo particle (binned, sorted)")
-    ap.add_argument("--record", type=int, default=128, help="bytes sent a halo particle a step (lib/neighbour_records.hpp)")
+    ap.add_argument("--record", type=int, default=128, help="bytes sent a halo particle a step (lib/sph/neighbour_records.hpp)")
     ap.add_argument("--bytes-per-particle", type=float, default=909.0, help="peak memory a particle (collide, 2.3 M)")
     ap.add_argument("--bandwidth", type=float, default=1.0e9, help="bytes/s a rank")
     ap.add_argument("--latency", type=float, default=2e-6, help="s a message")

@@ -1,5 +1,5 @@
 // A brute-force reference of the SPH rates (MODEL.md Sect. 4), written from
-// the formulas and independent of lib/sph_rates.hpp: every pair (a, b) with
+// the formulas and independent of lib/sph/sph_rates.hpp: every pair (a, b) with
 // r_ab < h, no cells, no SIMD, no precomputed sigma/rho^2. The caller gives
 // each particle's constitutive values (pressure, sound speeds, shear
 // modulus) and, optionally, its Balsara factor and artificial stress, so

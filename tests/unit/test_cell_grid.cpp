@@ -1,4 +1,4 @@
-// The hashed cell list (lib/cell_grid.*): the neighbour pairs it yields equal
+// The hashed cell list (lib/core/cell_grid.*): the neighbour pairs it yields equal
 // a brute-force O(N^2) search, on an unbounded domain (MODEL.md Sect. 4).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The lattice bodies (lib/lattice.*, MODEL.md Sect. 5): the paper scene's
+// The lattice bodies (lib/setup/lattice.*, MODEL.md Sect. 5): the paper scene's
 // particle counts and mass, the gap between the bodies, the impact
 // parameter, and the box and ring geometries.
 #include <gtest/gtest.h>
@@ -103,7 +103,7 @@ TEST(Lattice, BodiesStartMoreThanHApart) {
 }
 
 TEST(Lattice, PaperBodiesStartMoreThanHApart) {
-  // The spheres' surfaces are projectile.gap h = 1.1 h apart (lib/lattice.cpp),
+  // The spheres' surfaces are projectile.gap h = 1.1 h apart (lib/setup/lattice.cpp),
   // and the outermost lattice points lie within a spacing of each surface:
   // the nearest pair is more than h apart and less than 1.1 h + 2 dx.
   Scene s;

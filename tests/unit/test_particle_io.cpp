@@ -1,4 +1,4 @@
-// The particle file (lib/particle_io.*): a bit-exact round trip of every
+// The particle file (lib/io/particle_io.*): a bit-exact round trip of every
 // field and attribute, and each validation error of read_particle_file
 // (CONVENTIONS.md "The particle file", docs/file-format.md).
 #include <gtest/gtest.h>

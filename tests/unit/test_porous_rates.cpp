@@ -5,7 +5,7 @@
 // (reference_rates.hpp). The artificial viscosity alone (the production
 // scene's terms: the vector pair loop where the build has AVX-512), then
 // with the artificial stress and XSPH (the generic loop); and the solver
-// that a scene builds (lib/solver.cpp): its physics, its rates and its
+// that a scene builds (lib/sph/solver.cpp): its physics, its rates and its
 // end-of-step commit of Eq. 9.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Run control (lib/run.*): snapshots land on their times, a run stopped
+// Run control (lib/sph/run.*): snapshots land on their times, a run stopped
 // after run.max_steps leaves a checkpoint from which a resumed run ends in
 // the same bits as an uninterrupted one, the fragment census stops a
 // settled run after run.settle_time (not before run.settle_after), a

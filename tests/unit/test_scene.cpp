@@ -1,4 +1,4 @@
-// Scene files (lib/scene.*): strictness, --set, precedence and the
+// Scene files (lib/core/scene.*): strictness, --set, precedence and the
 // round trip of the effective parameters (CONVENTIONS.md "Every program").
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Key ownership, the checks before work, the nearest key (lib/stages.hpp,
+// Key ownership, the checks before work, the nearest key (lib/tool/stages.hpp,
 // docs/scenes.md "Which stage owns a key", "Checks before work").
 #include <gtest/gtest.h>
 
