@@ -71,11 +71,11 @@ $(IC_DIR)/sigma_0.03_seed%.txt: $(IC_DIR)/grid.h5 $(BIN)/seedclumps
 	$(BIN)/seedclumps --force $< -o $(IC_DIR)/sigma_0.03_seed$*.h5 --set clumps.sigma=0.03 --set clumps.seed=$* > $@.part
 	mv $@.part $@
 
-$(IC_FIGS) &: $(IC_ROWS) $(ROOT)/tools/plot-initial.py
-	$(PY) $(ROOT)/tools/plot-initial.py --runs $(IC_DIR) --sigmas $(IC_SIGMAS) --out $(DOCS)/figures
+$(IC_FIGS) &: $(IC_ROWS) $(ROOT)/pipelines/initial/plot-initial.py
+	$(PY) $(ROOT)/pipelines/initial/plot-initial.py --runs $(IC_DIR) --sigmas $(IC_SIGMAS) --out $(DOCS)/figures
 
-$(DOCS)/initial-conditions.md: $(IC_ROWS) $(IC_SEED_ROWS) $(ROOT)/tools/initial-report.py
-	$(PY) $(ROOT)/tools/initial-report.py --runs $(IC_DIR) --sigmas $(IC_SIGMAS) -o $@
+$(DOCS)/initial-conditions.md: $(IC_ROWS) $(IC_SEED_ROWS) $(ROOT)/pipelines/initial/initial-report.py
+	$(PY) $(ROOT)/pipelines/initial/initial-report.py --runs $(IC_DIR) --sigmas $(IC_SIGMAS) -o $@
 
 # ==============================================================================
 # Validation of collide: conservation, rest, elastic wave, rubber rings,

@@ -35,6 +35,6 @@ $(DIS_DIR)/%/final.h5: | $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide
 	$(BIN)/collide --quiet --resume --force $(@D)/start.h5 -o $@ \
 	  --set run.t_end=0.2 --set 'run.snapshots=$(DIS_SNAPS)' 2> $(@D)/collide.log
 
-$(DOCS)/outcome/dissipation.md: $(foreach r,$(DIS_RUNS),$(DIS_DIR)/$(r)/final.h5) $(ROOT)/tools/dissipation.py dissipation_notes.md
-	$(PY) $(ROOT)/tools/dissipation.py --bin $(BIN) --csv $(DOCS)/outcome/dissipation.csv --md $@ --notes dissipation_notes.md \
+$(DOCS)/outcome/dissipation.md: $(foreach r,$(DIS_RUNS),$(DIS_DIR)/$(r)/final.h5) $(ROOT)/pipelines/dissipation/dissipation.py dissipation_notes.md
+	$(PY) $(ROOT)/pipelines/dissipation/dissipation.py --bin $(BIN) --csv $(DOCS)/outcome/dissipation.csv --md $@ --notes dissipation_notes.md \
 	  $(foreach r,$(DIS_RUNS),$(r)=$(DIS_DIR)/$(r))

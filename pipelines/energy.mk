@@ -22,8 +22,8 @@ EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
 define EN_RUN
-$(EN_DOC)/$(1)/ledger.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/tools/energy.py
-	$(call as_job,$(EN_DIR)/$(1),$(LAUNCH) $(PY) $(ROOT)/tools/energy.py run --bin $(BIN) --scene scenes/paper.toml \
+$(EN_DOC)/$(1)/ledger.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/pipelines/energy/energy.py
+	$(call as_job,$(EN_DIR)/$(1),$(LAUNCH) $(PY) $(ROOT)/pipelines/energy/energy.py run --bin $(BIN) --scene scenes/paper.toml \
 	  --res $(call en_word,$(1),1) --sigma $(patsubst s%,%,$(call en_word,$(1),2)) \
 	  --v $(patsubst v%,%,$(call en_word,$(1),4)) --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1) \
 	  $(th_set_$(call en_word,$(1),3)))
@@ -38,5 +38,5 @@ energy: $(EN_LEDGERS)
 	@$(MAKE) --no-print-directory energy-report
 # The page from the committed ledgers alone (no run needed).
 energy-report:
-	$(PY) $(ROOT)/tools/energy.py report --digests $(EN_DOC) --out $(DOCS)/outcome/energy.md \
+	$(PY) $(ROOT)/pipelines/energy/energy.py report --digests $(EN_DOC) --out $(DOCS)/outcome/energy.md \
 	  --figures $(DOCS)/figures/energy --head energy_preface.md --notes energy_notes.md

@@ -57,7 +57,7 @@ outcome: $(DOCS)/outcome.md
 # The tools are order-only: a rebuilt collide does not redo a finished run
 # (an hour at full resolution); its version is in the run's provenance, and
 # a run is redone by removing its directory.
-$(OUT_DIR)/%/outcome.csv: $(ROOT)/tools/outcome-vs-time.py | $(BIN)/mkgrid $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
+$(OUT_DIR)/%/outcome.csv: $(ROOT)/pipelines/outcome/outcome-vs-time.py | $(BIN)/mkgrid $(BIN)/collide $(BIN)/fof $(BIN)/fourpop
 	@mkdir -p $(@D)
 	$(eval parts := $(subst _, ,$*))
 	$(eval res := $(word 1,$(parts)))
@@ -67,8 +67,8 @@ $(OUT_DIR)/%/outcome.csv: $(ROOT)/tools/outcome-vs-time.py | $(BIN)/mkgrid $(BIN
 	  --set projectile.velocity=$(vel) $(var_set_$(var)) -o $(@D)/grid.h5
 	$(call as_job,$(@D),$(LAUNCH) $(BIN)/collide --quiet --resume --force $(@D)/grid.h5 -o $(@D)/final.h5 \
 	  --set run.t_end=$(OUT_T_END) --set 'run.snapshots=$(OUT_SNAPS)' 2> $(@D)/collide.log,$(@D)/final.h5,$(@D)/grid.h5)
-	$(PY) $(ROOT)/tools/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap[0-9][0-9][0-9].h5 $(@D)/final.h5 > $(@D)/outcome.txt
+	$(PY) $(ROOT)/pipelines/outcome/outcome-vs-time.py --bin $(BIN) --label $* --csv $@ $(@D)/final.snap[0-9][0-9][0-9].h5 $(@D)/final.h5 > $(@D)/outcome.txt
 
-$(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/tools/outcome-report.py outcome_notes.md outcome_preface.md
-	$(PY) $(ROOT)/tools/outcome-report.py --out $@ --figure $(DOCS)/figures/outcome_vs_time.png --notes outcome_notes.md \
+$(DOCS)/outcome.md: $(OUT_CSVS) $(ROOT)/pipelines/outcome/outcome-report.py outcome_notes.md outcome_preface.md
+	$(PY) $(ROOT)/pipelines/outcome/outcome-report.py --out $@ --figure $(DOCS)/figures/outcome_vs_time.png --notes outcome_notes.md \
 	  --threshold $(DOCS)/outcome/threshold.csv --preface outcome_preface.md $(OUT_CSVS)

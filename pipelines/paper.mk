@@ -20,7 +20,7 @@
 #     fof.h5     fof
 #     fourpop.h5 fourpop     (+ fourpop.txt, its table rows)
 #     <stage>.log            the stage's stderr (collide: its progress lines)
-# and its digest (tools/run-digest.py: fourpop's results, the fof catalogue,
+# and its digest (pipelines/paper/run-digest.py: fourpop's results, the fof catalogue,
 # the census, the filling factors and the final view; tens of kB)
 #   $(PAPER_DOCS)/runs/sigma<S>_v<V>_seed<N>.h5
 # which is committed: the tables and figures are made from the digests, so a
@@ -139,9 +139,9 @@ endef
 # digest that exists has no prerequisites, so a fresh checkout does not
 # redo its run.
 define PAPER_DIGEST
-$(call digest_of,$(1)): $(1)/fourpop.h5 $(ROOT)/tools/run-digest.py
+$(call digest_of,$(1)): $(1)/fourpop.h5 $(ROOT)/pipelines/paper/run-digest.py
 	@mkdir -p $$(@D)
-	$(PY) $(ROOT)/tools/run-digest.py $(1) $$@
+	$(PY) $(ROOT)/pipelines/paper/run-digest.py $(1) $$@
 	$(if $(PAPER_COMMIT),flock $(PAPER_RUNS)/.commit.lock $(MAKE) --no-print-directory paper-commit RUN_DIGEST=$$@)
 endef
 
@@ -166,9 +166,9 @@ paper-runs: $(PAPER_DIGESTS)
 PAPER_NOTES  := paper/notes_$(RES).md
 paper-report:
 	@mkdir -p $(PAPER_DOCS)
-	$(PY) $(ROOT)/tools/paper-figures.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
+	$(PY) $(ROOT)/pipelines/paper/paper-figures.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
 	  --runs $(DONE_DIGESTS)
-	$(PY) $(ROOT)/tools/paper-tables.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
+	$(PY) $(ROOT)/pipelines/paper/paper-tables.py --paper $(PAPER_VALUES) --out $(PAPER_DOCS) --res $(RES) \
 	  --t-end $(T_END) --settle '$(SETTLE)' --settle-after '$(SETTLE_AFTER)' --command "$(PAPER_CMD)" \
 	  --notes $(PAPER_NOTES) --runs $(DONE_DIGESTS) --missing $(MISSING_RUNS)
 	@if [ -n "$(strip $(MISSING_RUNS))" ]; then echo "paper: runs not yet complete: $(MISSING_RUNS)"; fi

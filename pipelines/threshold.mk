@@ -1,6 +1,6 @@
 # ==============================================================================
 # The fragmentation threshold of the model (docs/outcome/threshold.csv): for
-# each resolution, phi_sigma and variant, tools/threshold.py bisects the
+# each resolution, phi_sigma and variant, pipelines/threshold/threshold.py bisects the
 # impact speed for the highest speed that sticks (m1/m_tot >= 0.95) and the
 # lowest that fragments (m1/m_tot <= 0.8). Runs are kept in runs/threshold/
 # and reused, so an interrupted sweep resumes. A row's bisection runs behind
@@ -139,12 +139,12 @@ threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.cs
            $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(foreach s,$(TH_FULL_VARIANTS),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
            $(DOCS)/outcome/full_v$(v)_$(s)_fragments.csv))
 
-$(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/tools/threshold.py
+$(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/pipelines/threshold/threshold.py
 	$(eval parts := $(subst _, ,$*))
 	$(eval res := $(word 1,$(parts)))
 	$(eval sig := $(patsubst s%,%,$(word 2,$(parts))))
 	$(eval var := $(word 3,$(parts)))
-	$(call as_job,$(@D),$(LAUNCH) $(PY) $(ROOT)/tools/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
+	$(call as_job,$(@D),$(LAUNCH) $(PY) $(ROOT)/pipelines/threshold/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
 	  --t-end $(th_t_end_$(res)) --lo $(th_lo_$(res)) --hi $(th_hi_$(res)) --work $(@D) --label $(var) $(th_set_$(var)) $(th_args_$*))
 
 # At full resolution (an hour a run) the row is bracketed by the outcome runs
@@ -152,8 +152,8 @@ $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 # instead of bisected.
 TH_FULL_OUT = $(foreach v,$(TH_FULL_V),$(OUT_DIR)/full_v$(v)_$(1)/outcome.csv)
 define TH_FULL_ROW
-$(TH_DIR)/full_s0_$(1)/threshold.csv: $(ROOT)/tools/threshold-row.py $(ROOT)/tools/threshold.py $(call TH_FULL_OUT,$(1))
-	$(PY) $(ROOT)/tools/threshold-row.py --res full --sigma 0 --label $(1) --work $$(@D) \
+$(TH_DIR)/full_s0_$(1)/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.py $(ROOT)/pipelines/threshold/threshold.py $(call TH_FULL_OUT,$(1))
+	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res full --sigma 0 --label $(1) --work $$(@D) \
 	  $(foreach v,$(TH_FULL_V),$(v)=$(OUT_DIR)/full_v$(v)_$(1))
 endef
 $(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_FULL_ROW,$(s))))
@@ -161,8 +161,8 @@ $(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_FULL_ROW,$(s))))
 # snapshot and the catalogue of its largest fragments at the end.
 $(DOCS)/outcome/full_%_census.csv: $(OUT_DIR)/full_%/outcome.csv
 	cp $< $@.part && mv $@.part $@
-$(DOCS)/outcome/full_%_fragments.csv: $(OUT_DIR)/full_%/outcome.csv $(ROOT)/tools/fragments-csv.py
-	$(PY) $(ROOT)/tools/fragments-csv.py $(OUT_DIR)/full_$*/final.fof.h5 $@
+$(DOCS)/outcome/full_%_fragments.csv: $(OUT_DIR)/full_%/outcome.csv $(ROOT)/pipelines/threshold/fragments-csv.py
+	$(PY) $(ROOT)/pipelines/threshold/fragments-csv.py $(OUT_DIR)/full_$*/final.fof.h5 $@
 $(OUT_DIR)/full_%/outcome.csv: OUT_T_END = 0.3
 $(OUT_DIR)/full_%/outcome.csv: OUT_DT = 0.05
 
@@ -185,6 +185,6 @@ $(DOCS)/outcome/threshold_runs.csv: $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sor
 	mv $@.part $@
 
 TH_ALL = $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sort $(TH_DEFAULT) $(TH_CANDIDATES)))
-$(DOCS)/outcome/threshold.md: $(TH_ALL) $(ROOT)/tools/threshold-report.py threshold_notes.md
-	$(PY) $(ROOT)/tools/threshold-report.py --out $@ --figure $(DOCS)/figures/threshold.png --notes threshold_notes.md \
+$(DOCS)/outcome/threshold.md: $(TH_ALL) $(ROOT)/pipelines/threshold/threshold-report.py threshold_notes.md
+	$(PY) $(ROOT)/pipelines/threshold/threshold-report.py --out $@ --figure $(DOCS)/figures/threshold.png --notes threshold_notes.md \
 	  $(patsubst %/threshold.csv,%,$(TH_ALL))

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# tools/dissipation.py: the velocity-gradient measures against flows whose
+# pipelines/dissipation/dissipation.py: the velocity-gradient measures against flows whose
 # div v and curl v are known, and the run table it writes.
 load common
 bats_require_minimum_version 1.5.0
@@ -24,7 +24,7 @@ PYEOF
 # The median |div v| and |curl v| of the target's interior particles (farther
 # than 1.2 h from its surface) against $1 and $2, within 5 % of 6 /s.
 measures() {
-  $PY - "$ROOT/tools" "$1" "$2" <<'PYEOF'
+  $PY - "$ROOT/pipelines/dissipation" "$1" "$2" <<'PYEOF'
 import sys, h5py, numpy as np
 sys.path.insert(0, sys.argv[1])
 import dissipation
@@ -57,7 +57,7 @@ PYEOF
   mkdir -p run
   mkgrid --config "$SCENES/small.toml" -o run/start.h5 --quiet
   collide run/start.h5 -o run/final.h5 --quiet --set run.t_end=0.004 --set 'run.snapshots=[0.002]'
-  run $PY "$ROOT/tools/dissipation.py" --bin "$ROOT/bin" --csv d.csv --md d.md small=run
+  run $PY "$ROOT/pipelines/dissipation/dissipation.py" --bin "$ROOT/bin" --csv d.csv --md d.md small=run
   assert_success
   run $PY - <<'PYEOF'
 import csv, h5py, numpy as np

@@ -1,6 +1,7 @@
 #!/usr/bin/env bats
 # The layout of the tree (README.md, "Layout"): lib/ in folders by stage,
-# each of which includes only the folders below it that its README names.
+# each of which includes only the folders below it that its README names;
+# tools/ holds the programs and shell helpers only.
 
 load common
 
@@ -36,5 +37,13 @@ print-dirs: ; @echo $(LIB_DIRS)' 2>/dev/null)
   for d in "$ROOT"/lib/*/; do
     d=${d%/}; d=${d##*/}
     [[ " $dirs " == *" $d "* ]] || fail "lib/$d is not in the Makefile's LIB_DIRS ($dirs)"
+  done
+}
+
+@test "tools/ holds the programs and shell helpers, no Python" {
+  run find "$ROOT/tools" -name '*.py'
+  assert_output ""
+  for f in "$ROOT"/tools/*; do
+    case "$f" in *.cpp|*.sh) ;; *) fail "tools/ holds $f" ;; esac
   done
 }

@@ -3,7 +3,7 @@
 # quarter-resolution homogeneous bodies of the paper scene stick at the
 # committed v_stick and fragment at the committed v_frag
 # (docs/outcome/threshold.csv, row quarter,0). The two runs are the
-# threshold sweep's own (pipelines/threshold.mk: tools/threshold.py, its
+# threshold sweep's own (pipelines/threshold.mk: pipelines/threshold/threshold.py, its
 # end time, scene and classification: sticks at m1/m_tot >= 0.95,
 # fragments at m1/m_tot <= 0.80), bracketed at the committed pair so that
 # nothing else runs; a change of the defaults that moves the threshold

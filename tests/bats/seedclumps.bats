@@ -1,7 +1,7 @@
 #!/usr/bin/env bats
 # seedclumps end to end: what it changes and keeps, the sigma row it prints,
 # determinism, and every bad input (data_small/, made by
-# tools/make-test-data.py) or parameter, leaving no output.
+# tests/make-test-data.py) or parameter, leaving no output.
 bats_require_minimum_version 1.5.0
 load common
 load clean_failure

@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
-# tools/threshold-row.py: the threshold row from runs at fixed speeds (the
-# full-resolution outcome runs), with the criteria of tools/threshold.py.
+# pipelines/threshold/threshold-row.py: the threshold row from runs at fixed speeds (the
+# full-resolution outcome runs), with the criteria of pipelines/threshold/threshold.py.
 load common
 bats_require_minimum_version 1.5.0
 
@@ -22,7 +22,7 @@ fake_run() {
 @test "threshold row: the last census decides; stick below, fragment above" {
   fake_run 10 0.999
   fake_run 12.5 0.185
-  run $PY "$ROOT/tools/threshold-row.py" --res full --label default --work th 10=run10 12.5=run12.5
+  run $PY "$ROOT/pipelines/threshold/threshold-row.py" --res full --label default --work th 10=run10 12.5=run12.5
   assert_success
   assert_output "full,0,10,12.5,default"
   run cat th/threshold.csv
@@ -37,7 +37,7 @@ fake_run() {
 @test "threshold row: no bracket gives < and > marks; between 0.8 and 0.95 is neither" {
   fake_run 10 0.9
   fake_run 12.5 0.9
-  run $PY "$ROOT/tools/threshold-row.py" --res full --label x --work th 10=run10 12.5=run12.5
+  run $PY "$ROOT/pipelines/threshold/threshold-row.py" --res full --label x --work th 10=run10 12.5=run12.5
   assert_success
   assert_output "full,0,<10,>12.5,x"
 }

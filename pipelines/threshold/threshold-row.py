@@ -4,9 +4,9 @@
 At full resolution a run to 0.3 s takes about an hour on two cores, so the
 threshold there is bracketed by the outcome runs at the paper's two speeds
 (with snapshots, so that the census is seen to settle) instead of bisected by
-tools/threshold.py. Each RUN is SPEED=DIR, DIR holding outcome.csv (the
+pipelines/threshold/threshold.py. Each RUN is SPEED=DIR, DIR holding outcome.csv (the
 census at every snapshot, the last one at the end time) and final.h5. With
-the criteria of tools/threshold.py (stick m1/m_tot >= 0.95, fragment <= 0.80):
+the criteria of pipelines/threshold/threshold.py (stick m1/m_tot >= 0.95, fragment <= 0.80):
   v_stick  the highest speed that sticks below every speed that does not
   v_frag   the lowest speed that fragments
 or "<v" / ">v" where no run holds. Writes WORK/runs.csv (one row a speed,

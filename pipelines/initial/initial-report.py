@@ -28,7 +28,7 @@ def read_row(path):
 def fwhm_sigma(x, w, bins=50):
     """FWHM / (2 sqrt(2 ln 2)) of a histogram over mean +- 4 std, the
     half-maximum crossings interpolated: the measure of measure_spread
-    (lib/clumps.cpp), here for the sampling check."""
+    (lib/setup/clumps.cpp), here for the sampling check."""
     m = np.average(x, weights=w)
     s = np.sqrt(np.average((x - m) ** 2, weights=w))
     h, e = np.histogram(x, bins=bins, range=(m - 4 * s, m + 4 * s), weights=w)
@@ -102,9 +102,9 @@ def main():
     w("  bin/seedclumps --force runs/initial/grid.h5 -o runs/initial/sigma_0.03_seed$k.h5 \\")
     w("      --set clumps.sigma=0.03 --set clumps.seed=$k > runs/initial/sigma_0.03_seed$k.txt")
     w("done")
-    w("/usr/bin/python3 tools/plot-initial.py --runs runs/initial --sigmas " + " ".join(a.sigmas) +
+    w("/usr/bin/python3 pipelines/initial/plot-initial.py --runs runs/initial --sigmas " + " ".join(a.sigmas) +
       " --out docs/figures")
-    w("/usr/bin/python3 tools/initial-report.py --runs runs/initial --sigmas " + " ".join(a.sigmas) +
+    w("/usr/bin/python3 pipelines/initial/initial-report.py --runs runs/initial --sigmas " + " ".join(a.sigmas) +
       " -o docs/initial-conditions.md")
     w("```\n")
     w("## The bodies\n")

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """The figures of a paper sweep (Geretshauser, Speith & Kley 2011, Figs. 1-9).
 
-Reads the run digests of pipelines/paper.mk (tools/run-digest.py: fourpop's
+Reads the run digests of pipelines/paper.mk (pipelines/paper/run-digest.py: fourpop's
 results with the fof catalogue, the initial and final filling factors and the
 final view of each run, committed under OUT/runs/) and writes
 OUT/fig1.png ... OUT/fig9.png and OUT/figures.md (a note per figure: what the
-paper's figure shows and what ours shows; tools/paper-tables.py puts it into
+paper's figure shows and what ours shows; pipelines/paper/paper-tables.py puts it into
 OUT/README.md).
 
   paper-figures.py --paper pipelines/paper/paper_values.csv --out docs/paper --res full --runs docs/paper/runs/*.h5

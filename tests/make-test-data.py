@@ -5,7 +5,7 @@ Starts from a tiny two-body mkgrid file (52 particles) and writes one broken
 copy per validation rule of the particle file (docs/file-format.md). Run from
 the repository root after `make`:
 
-    tools/make-test-data.py            # writes data_small/*.h5
+    tests/make-test-data.py            # writes data_small/*.h5
 
 The files are committed, so the tests do not need this script; rerun it
 when the file format changes.

@@ -45,7 +45,7 @@ def velocity_gradient_measures(f):
     d = x[i] - x[j]
     r = np.linalg.norm(d, axis=1)
     q = r / h
-    # the cubic spline of support h (MODEL.md Sect. 4, lib/kernel.hpp; Monaghan & Lattanzio 1985):
+    # the cubic spline of support h (MODEL.md Sect. 4, lib/core/kernel.hpp; Monaghan & Lattanzio 1985):
     # W = 8/(pi h^3) (1 - 6q^2 + 6q^3) for q <= 1/2, 8/(pi h^3) 2 (1 - q)^3 below 1; grad_a W_ab = F x_ab
     dwdq = np.where(q < 0.5, 18 * q**2 - 12 * q, -6 * (1 - q) ** 2) * 8 / (np.pi * h**3)
     F = dwdq / (h * r)
@@ -92,8 +92,8 @@ def snapshot_row(label, path, vol0, log):
 
 
 def outcome_tool():
-    """tools/outcome-vs-time.py as a module: its fof + fourpop of a snapshot."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "outcome-vs-time.py")
+    """pipelines/outcome/outcome-vs-time.py as a module: its fof + fourpop of a snapshot."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "outcome", "outcome-vs-time.py")
     spec = importlib.util.spec_from_file_location("outcome_vs_time", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Collect the fourpop results of a paper sweep into the paper's Tables 2 and 3.
 
-Reads the digest of each complete run (tools/run-digest.py: fourpop's
+Reads the digest of each complete run (pipelines/paper/run-digest.py: fourpop's
 attributes and collide's /run group, committed under OUT/runs/), and writes
   OUT/table2.csv  phi_sigma, v0, E_tot, m1, E1, m2, E2, m_pw, E_pw, N_pw,
                   m_sr, E_sr, N_sr, resolution, seed   (one row per run)
@@ -47,7 +47,7 @@ def attr(f, k):
 
 
 def read_run(path):
-    """One run digest (tools/run-digest.py) -> dict of its numbers."""
+    """One run digest (pipelines/paper/run-digest.py) -> dict of its numbers."""
     r = {"dir": path}
     with h5py.File(path, "r") as f:
         for k in T2 + ["kappa", "kappa_err", "mu", "mu_err", "m_target", "m_projectile",
@@ -314,7 +314,7 @@ def ledger_table(w, runs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", nargs="*", default=[], help="run digests (tools/run-digest.py)")
+    ap.add_argument("--runs", nargs="*", default=[], help="run digests (pipelines/paper/run-digest.py)")
     ap.add_argument("--missing", nargs="*", default=[], help="names of the sweep's runs not yet complete")
     ap.add_argument("--settle-after", default="")
     ap.add_argument("--paper", required=True, help="the paper's Tables 2 and 3 (CSV)")
@@ -373,8 +373,8 @@ def main():
     w("Geretshauser, Speith & Kley 2011, \"Collisions of inhomogeneous pre-planetesimals\" "
       "(A&A 536, A104): head-on collisions of a 0.10 m target and a 0.06 m projectile "
       "of SiO2 dust (phi_i = 0.35) whose filling factor varies in clumps of radius R_c "
-      "with a Gaussian spread phi_sigma. This page is written by `tools/paper-tables.py` "
-      "from the runs of `pipelines/paper.mk`; the figures by `tools/paper-figures.py`.\n")
+      "with a Gaussian spread phi_sigma. This page is written by `pipelines/paper/paper-tables.py` "
+      "from the runs of `pipelines/paper.mk`; the figures by `pipelines/paper/paper-figures.py`.\n")
     w("## The runs\n")
     w("| | |\n|---|---|")
     w("| resolution | %s |" % RES_TEXT.get(a.res, a.res))

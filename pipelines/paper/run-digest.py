@@ -5,7 +5,7 @@ A run folder of pipelines/paper.mk holds particle files of tens of MB
 (collide input, collide output, fof output); they stay in runs/, out of git.
 Its digest, a few tens of kB, is committed instead, so that the tables and
 figures of a sweep are rebuilt from a fresh checkout
-(tools/paper-tables.py, tools/paper-figures.py).
+(pipelines/paper/paper-tables.py, pipelines/paper/paper-figures.py).
 
 The digest is the run's fourpop.h5 (its attributes, /populations,
 /power_law, /parameters and /provenance, unchanged) with, added:
@@ -174,7 +174,7 @@ def energy_group(out, f):
     log of collide's output f: E_kin - |P|^2 / (2 M), the bulk motion taken
     out (it is conserved; Koenig's theorem splits E_kin into the two), so
     what is left is the motion that can still compact, heat or break the
-    bodies. tools/dissipation.py takes the same difference for its E_int."""
+    bodies. pipelines/dissipation/dissipation.py takes the same difference for its E_int."""
     g = out.create_group("energy")
     log = f["log"]
     total_mass = float(f["particles/mass"][()].sum())

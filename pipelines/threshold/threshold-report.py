@@ -82,13 +82,13 @@ def main():
     fig.savefig(args.figure, dpi=90)
 
     out = ["# The fragmentation threshold of the model", "",
-           "Made by `make threshold` (pipelines/threshold.mk, tools/threshold.py, this page by "
-           "tools/threshold-report.py). Homogeneous bodies of the paper's scene, head-on; a run sticks "
+           "Made by `make threshold` (pipelines/threshold.mk, pipelines/threshold/threshold.py, this page by "
+           "pipelines/threshold/threshold-report.py). Homogeneous bodies of the paper's scene, head-on; a run sticks "
            "when m1/m_tot >= 0.95 and fragments when m1/m_tot <= 0.80; v_stick is the highest speed "
            "found to stick, v_frag the lowest found to fragment, bisected on a 1 m/s grid "
            "(5 m/s for the half-resolution viscosity row, with a run at 12.5 m/s besides, and for the gradient correction). Runs end at 0.5 s (quarter), "
            "0.2 s (half) and 0.3 s (full, where the row is bracketed by runs at 10 and 12.5 m/s: "
-           "tools/threshold-row.py). " + PAPER + ".", "",
+           "pipelines/threshold/threshold-row.py). " + PAPER + ".", "",
            "![m1/m_tot against the impact speed](%s)" % os.path.relpath(args.figure, os.path.dirname(args.out)), "",
            "## Thresholds", "",
            "| resolution | phi_sigma | variant | v_stick [m/s] | v_frag [m/s] | runs |", "|---|---|---|---|---|---|"]
