@@ -1,36 +1,34 @@
 #!/usr/bin/env bash
-# Runs the unit tests and the Bats end-to-end tests and prints one summary
-# line "N passed, M failed, K skipped". It exits non-zero when a test fails,
+# Runs the unit tests, the Python package's tests and the Bats end-to-end
+# tests and prints one summary line "N passed, M failed, K skipped". It exits non-zero when a test fails,
 # when a runner exits non-zero, or when a runner reports no result at all.
 #
 # The counts come from formats made for machines, never from the runners'
-# human-readable output: GoogleTest's XML report (--gtest_output=xml) and
-# Bats' TAP stream (skips are "ok N name # skip ..." and are counted apart).
+# human-readable output: GoogleTest's XML report (--gtest_output=xml),
+# pytest's JUnit XML report (--junitxml) and Bats' TAP stream (skips are
+# "ok N name # skip ..." and are counted apart).
 #
-# UNIT_TESTS (default build/unit_tests) and BATS_DIR (default tests/bats)
-# name the runners' inputs; the harness's own test points them elsewhere.
+# UNIT_TESTS (default build/unit_tests), PYTEST_DIR (default tests/python)
+# and BATS_DIR (default tests/bats) name the runners' inputs; the harness's
+# own test points them elsewhere. PYTHON (default /usr/bin/python3, the
+# Debian Python with numpy and h5py) runs pytest.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 unit_bin=${UNIT_TESTS:-build/unit_tests}
 bats_dir=${BATS_DIR:-tests/bats}
+pytest_dir=${PYTEST_DIR:-tests/python}
+python=${PYTHON:-/usr/bin/python3}
 passed=0 failed=0 skipped=0
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 complain() { echo "run-all: $*" >&2; failed=$((failed + 1)); }
 
-# --- GoogleTest: exit status and the XML report's per-test results --------
-if [ ! -x "$unit_bin" ]; then
-  complain "$unit_bin is missing (build it with make $unit_bin)"
-else
-  OMP_NUM_THREADS=2 "$unit_bin" --gtest_brief=1 --gtest_output="xml:$work/unit.xml"
-  unit_status=$?
-  if [ ! -s "$work/unit.xml" ]; then
-    complain "$unit_bin wrote no XML report (exit status $unit_status)"
-  else
-    # One <testcase> a test; result="skipped" or a <skipped> child marks a
-    # skip, a <failure> child a failure.
-    read -r u_pass u_fail u_skip < <(python3 - "$work/unit.xml" <<'PY'
+# counts FILE: "passed failed skipped" of a JUnit-style XML report (GoogleTest's
+# and pytest's): one <testcase> a test; result="skipped" or a <skipped> child
+# marks a skip, a <failure> or <error> child a failure.
+counts() {
+  python3 - "$1" <<'PY'
 import sys, xml.etree.ElementTree as ET
 p = f = s = 0
 for case in ET.parse(sys.argv[1]).getroot().iter("testcase"):
@@ -42,17 +40,43 @@ for case in ET.parse(sys.argv[1]).getroot().iter("testcase"):
         p += 1
 print(p, f, s)
 PY
-    )
-    if [ -z "${u_pass:-}" ]; then
-      complain "the XML report of $unit_bin could not be read"
-    else
-      passed=$((passed + u_pass)); failed=$((failed + u_fail)); skipped=$((skipped + u_skip))
-      [ $((u_pass + u_fail + u_skip)) -gt 0 ] || complain "$unit_bin ran no test"
-      if [ "$unit_status" -ne 0 ] && [ "$u_fail" -eq 0 ]; then
-        complain "$unit_bin exited with status $unit_status and reported no failed test"
-      fi
-    fi
+}
+
+# add_report NAME STATUS XML: adds a runner's counts, or complains where its
+# report is missing or unreadable, where it ran no test, or where it failed
+# without a failed test.
+add_report() {
+  local name=$1 status=$2 xml=$3 r_pass r_fail r_skip
+  if [ ! -s "$xml" ]; then
+    complain "$name wrote no XML report (exit status $status)"
+    return
   fi
+  read -r r_pass r_fail r_skip < <(counts "$xml")
+  if [ -z "${r_pass:-}" ]; then
+    complain "the XML report of $name could not be read"
+    return
+  fi
+  passed=$((passed + r_pass)); failed=$((failed + r_fail)); skipped=$((skipped + r_skip))
+  [ $((r_pass + r_fail + r_skip)) -gt 0 ] || complain "$name ran no test"
+  if [ "$status" -ne 0 ] && [ "$r_fail" -eq 0 ]; then
+    complain "$name exited with status $status and reported no failed test"
+  fi
+}
+
+# --- GoogleTest: exit status and the XML report's per-test results --------
+if [ ! -x "$unit_bin" ]; then
+  complain "$unit_bin is missing (build it with make $unit_bin)"
+else
+  OMP_NUM_THREADS=2 "$unit_bin" --gtest_brief=1 --gtest_output="xml:$work/unit.xml"
+  add_report "$unit_bin" $? "$work/unit.xml"
+fi
+
+# --- pytest: the Python package's tests, exit status and JUnit XML ----------
+if [ ! -d "$pytest_dir" ]; then
+  complain "$pytest_dir is missing (the tests of python/dustsph)"
+else
+  "$python" -m pytest -q -p no:cacheprovider --junitxml="$work/pytest.xml" "$pytest_dir"
+  add_report "pytest $pytest_dir" $? "$work/pytest.xml"
 fi
 
 # --- Bats: exit status and the TAP stream ---------------------------------

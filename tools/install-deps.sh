@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(g++ make pkg-config git libeigen3-dev libhdf5-dev libgsl-dev
           libtomlplusplus-dev libcli11-dev libgtest-dev hdf5-tools
           bats bats-assert bats-support bats-file time
-          python3 python3-numpy python3-h5py python3-matplotlib python3-scipy)
+          python3 python3-numpy python3-h5py python3-matplotlib python3-scipy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
