@@ -11,12 +11,13 @@ The files are committed, so the tests do not need this script; rerun it
 when the file format changes.
 """
 import os
-import shutil
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from dustsph.edit import edit  # noqa: E402
 
 OUT = "data_small"
 
@@ -35,35 +36,12 @@ def make_tiny(path):
     subprocess.run(cmd, check=True)
 
 
-def broken(name, edit):
-    """Copies tiny.h5 to `name` and lets `edit` change it through h5py."""
+def broken(name, change):
+    """Copies tiny.h5 to `name` and lets `change` edit it (a dustsph.edit.Editor)."""
     path = os.path.join(OUT, name)
-    shutil.copyfile(os.path.join(OUT, "tiny.h5"), path)
-    with h5py.File(path, "r+") as f:
-        edit(f)
+    with edit(path, copy_from=os.path.join(OUT, "tiny.h5")) as f:
+        change(f)
     print("wrote", path)
-
-
-def replace(f, name, data):
-    """Replaces dataset `name` by `data`, keeping its attributes."""
-    attrs = dict(f[name].attrs)
-    del f[name]
-    d = f.create_dataset(name, data=data)
-    for k, v in attrs.items():
-        d.attrs[k] = v
-
-
-def with_value(f, name, index, value):
-    data = f[name][...]
-    data.flat[index] = value
-    replace(f, name, data)
-
-
-def zero_particles(f):
-    for name in list(f["particles"]):
-        d = f["particles"][name]
-        replace(f, "particles/" + name, np.zeros((0,) + d.shape[1:], dtype=d.dtype))
-    f.attrs["n_particles"] = np.int64(0)
 
 
 def main():
@@ -77,16 +55,16 @@ def main():
         f.write("this is a text file, not HDF5\n")
     print("wrote", os.path.join(OUT, "not_hdf5.h5"))
 
-    broken("wrong_format.h5", lambda f: f.attrs.__setitem__("format", "other-particles"))
-    broken("wrong_version.h5", lambda f: f.attrs.__setitem__("format_version", np.int64(2)))
-    broken("missing_mass.h5", lambda f: f.__delitem__("particles/mass"))
-    broken("wrong_shape.h5", lambda f: replace(f, "particles/velocity", f["particles/velocity"][:, :2]))
-    broken("nan_position.h5", lambda f: with_value(f, "particles/position", 7, np.nan))
-    broken("inf_velocity.h5", lambda f: with_value(f, "particles/velocity", 4, np.inf))
-    broken("zero_particles.h5", zero_particles)
-    broken("negative_mass.h5", lambda f: with_value(f, "particles/mass", 3, -1.0e-4))
-    broken("zero_density.h5", lambda f: with_value(f, "particles/density", 0, 0.0))
-    broken("duplicate_ids.h5", lambda f: with_value(f, "particles/id", 5, 0))
+    broken("wrong_format.h5", lambda f: f.set_attr("format", "other-particles"))
+    broken("wrong_version.h5", lambda f: f.set_attr("format_version", np.int64(2)))
+    broken("missing_mass.h5", lambda f: f.delete("particles/mass"))
+    broken("wrong_shape.h5", lambda f: f.replace("particles/velocity", f.get("particles/velocity")[:, :2]))
+    broken("nan_position.h5", lambda f: f.set_value("particles/position", 7, np.nan))
+    broken("inf_velocity.h5", lambda f: f.set_value("particles/velocity", 4, np.inf))
+    broken("zero_particles.h5", lambda f: f.empty_particles())
+    broken("negative_mass.h5", lambda f: f.set_value("particles/mass", 3, -1.0e-4))
+    broken("zero_density.h5", lambda f: f.set_value("particles/density", 0, 0.0))
+    broken("duplicate_ids.h5", lambda f: f.set_value("particles/id", 5, 0))
 
 
 if __name__ == "__main__":

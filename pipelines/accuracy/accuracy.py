@@ -22,7 +22,7 @@ smallest factor). The temporal order is also measured on the final particle
 positions against the finest-factor run of the same dx (same particles, same
 ids): rms |x - x_ref|.
 
-Run with /usr/bin/python3 (numpy, h5py, matplotlib).
+Run with /usr/bin/python3 (numpy, h5py, matplotlib; the files are read with python/dustsph).
 """
 import argparse
 import json
@@ -34,6 +34,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "validation"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.edit import edit  # noqa: E402
 
 
 def V():
@@ -60,18 +63,14 @@ def cmd_fit(args):
 
 # ----------------------------------------------------------------------------- spin-init
 def cmd_spin_init(args):
-    import shutil
-    import h5py
-    shutil.copyfile(args.grid, args.output + ".part")
-    with h5py.File(args.output + ".part", "r+") as f:
-        p = f["particles"]
-        x, m = p["position"][...], p["mass"][...]
+    with edit(args.output + ".part", copy_from=args.grid) as f:
+        x, m = f.get("particles/position"), f.get("particles/mass")
         c = np.sum(m[:, None] * x, axis=0) / m.sum()
         v = np.zeros_like(x)
         v[:, 0] = -args.omega * (x[:, 1] - c[1])
         v[:, 1] = args.omega * (x[:, 0] - c[0])
-        p["velocity"][...] = v
-        f.attrs["spin_omega"] = args.omega
+        f.put("particles/velocity", v)
+        f.set_attr("spin_omega", args.omega)
     os.replace(args.output + ".part", args.output)
     r = np.sqrt((x[:, 0] - c[0]) ** 2 + (x[:, 1] - c[1]) ** 2).max()
     print(f"spin-init: omega = {args.omega:.6g} rad/s, period {2 * math.pi / args.omega:.6g} s, "
@@ -81,16 +80,15 @@ def cmd_spin_init(args):
 
 # ----------------------------------------------------------------------------- measure
 def run_info(path):
-    import h5py
-    with h5py.File(path, "r") as f:
-        scene = V().tomllib.loads(f["parameters"].attrs["toml"])
-        a = f["run"].attrs
-        return {"wall_seconds": float(a["wall_seconds"]), "interactions": float(a["interactions"]),
-                "steps": int(f.attrs["step"]), "time": float(f.attrs["time"]),
-                "dx": float(f.attrs["lattice_spacing"]), "h": float(f.attrs["smoothing_length"]),
-                "courant": float(scene["integrator"]["courant"]) if "integrator" in scene else 0.3,
-                "force_factor": float(scene["integrator"]["force_factor"]) if "integrator" in scene else 0.3,
-                "n": int(f["particles/id"].shape[0])}
+    p = dustsph.read_particles(path, ("id",))
+    scene = dustsph.scene(p.parameters)
+    a = dustsph.read_run(path)
+    return {"wall_seconds": float(a["wall_seconds"]), "interactions": float(a["interactions"]),
+            "steps": int(p.attrs["step"]), "time": float(p.attrs["time"]),
+            "dx": float(p.attrs["lattice_spacing"]), "h": float(p.attrs["smoothing_length"]),
+            "courant": float(scene["integrator"]["courant"]) if "integrator" in scene else 0.3,
+            "force_factor": float(scene["integrator"]["force_factor"]) if "integrator" in scene else 0.3,
+            "n": int(p["id"].shape[0])}
 
 
 def q_wave(args, out):
@@ -160,11 +158,9 @@ def q_spin(args, out):
 
 
 def q_collision(args, out):
-    import h5py
     v = V()
     a, b = v.load(args.input), v.load(out)
-    with h5py.File(args.fourpop, "r") as f:
-        at = {k: f.attrs[k] for k in f.attrs}
+    at = dustsph.read_attrs(args.fourpop)
     m_tot = float(b["mass"].sum())
     com = [np.sum(b["mass"][b["body"] == k, None] * b["position"][b["body"] == k], axis=0) /
            b["mass"][b["body"] == k].sum() for k in (0, 1)]
@@ -244,12 +240,10 @@ def err(row, ref, key, rel, exact=None):
 def position_rms(row, ref):
     """rms distance between the final positions of the same particles in two runs (m); None if unreadable."""
     try:
-        import h5py
         out = []
         for r in (row, ref):
-            with h5py.File(r["out"], "r") as f:
-                i = f["particles/id"][...]
-                out.append(f["particles/position"][...][np.argsort(i)])
+            p = dustsph.read_particles(r["out"], ("id", "position"))
+            out.append(p["position"][np.argsort(p["id"])])
         if out[0].shape != out[1].shape:
             return None
         return float(np.sqrt(np.mean(np.sum((out[0] - out[1]) ** 2, axis=1))))
@@ -332,9 +326,7 @@ def analyse(scene, rows):
 
 
 def plot(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dustsph.plot.pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 4))
     ax = axes[0]
     exact = res["exact"] is not None

@@ -20,26 +20,24 @@ usage: dissipation.py --bin BIN --csv OUT.csv --md OUT.md [--notes TEXT.md] LABE
 RUNDIR holds start.h5 (the collide input), final.h5 and final.snapNNN.h5.
 """
 import argparse
-import csv
 import glob
-import importlib.util
 import os
+import sys
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.physics import kinetic_energy_com as e_int  # noqa: E402
+from dustsph.stages import populations  # noqa: E402
+from dustsph.tables import write_csv  # noqa: E402
 
-def e_int(m, v):
-    vcm = (m[:, None] * v).sum(0) / m.sum()
-    return 0.5 * (m * ((v - vcm) ** 2).sum(1)).sum()
 
-
-def velocity_gradient_measures(f):
-    """Particle arrays of |div v| and |curl v| of one open snapshot."""
-    h = float(f.attrs["smoothing_length"])
-    p = f["particles"]
-    x, v, m, rho = p["position"][:], p["velocity"][:], p["mass"][:], p["density"][:]
+def velocity_gradient_measures(p):
+    """Particle arrays of |div v| and |curl v| of one snapshot (dustsph.read_particles)."""
+    h = float(p.attrs["smoothing_length"])
+    x, v, m, rho = p["position"], p["velocity"], p["mass"], p["density"]
     vol = m / rho
     i, j = cKDTree(x).query_pairs(h, output_type="ndarray").T
     d = x[i] - x[j]
@@ -69,11 +67,10 @@ LEDGER_KEYS = tuple(k for _, k in LEDGER) + ("energy_error",)
 
 
 def snapshot_row(label, path, vol0, log):
-    with h5py.File(path) as f:
-        t = float(f.attrs["time"])
-        p = f["particles"]
-        m, v, rho = p["mass"][:], p["velocity"][:], p["density"][:]
-        adiv, acurl = velocity_gradient_measures(f)
+    p = dustsph.read_particles(path, ("position", "velocity", "mass", "density"))
+    t = float(p.attrs["time"])
+    m, v, rho = p["mass"], p["velocity"], p["density"]
+    adiv, acurl = velocity_gradient_measures(p)
     fb = adiv / np.maximum(adiv + acurl, 1e-300)
     k = int(np.argmin(np.abs(log["time"] - t)))
     row = {"run": label, "time": "%.4g" % t, "E_int": "%.4g" % e_int(m, v),
@@ -91,15 +88,6 @@ def snapshot_row(label, path, vol0, log):
     return row
 
 
-def outcome_tool():
-    """pipelines/outcome/outcome-vs-time.py as a module: its fof + fourpop of a snapshot."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "outcome", "outcome-vs-time.py")
-    spec = importlib.util.spec_from_file_location("outcome_vs_time", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", required=True)
@@ -108,18 +96,16 @@ def main():
     ap.add_argument("--notes", help="Markdown put before the tables (the page's text)")
     ap.add_argument("runs", nargs="+", help="LABEL=RUNDIR")
     a = ap.parse_args()
-    populations = outcome_tool().populations
     rows, ends = [], []
     for spec in a.runs:
         label, run = spec.split("=", 1)
-        with h5py.File(os.path.join(run, "start.h5")) as f:
-            vol0 = (f["particles/mass"][:] / f["particles/density"][:]).sum()
-        with h5py.File(os.path.join(run, "final.h5")) as f:
-            g = f["log"]
-            log = {k: g[k][:] for k in ("time", "kinetic_energy", "momentum", "n_yielded") + LEDGER_KEYS if k in g}
-            mtot = f["particles/mass"][:].sum()
-            version = next((str(f["provenance"][k].attrs.get("version", "?")) for k in f["provenance"]
-                            if k.endswith("collide")), "?")
+        start = dustsph.read_particles(os.path.join(run, "start.h5"), ("mass", "density"))
+        vol0 = (start["mass"] / start["density"]).sum()
+        final = os.path.join(run, "final.h5")
+        g = dustsph.read_log(final)
+        log = {k: g[k] for k in ("time", "kinetic_energy", "momentum", "n_yielded") + LEDGER_KEYS if k in g}
+        mtot = dustsph.read_particles(final, ("mass",))["mass"].sum()
+        version = dustsph.collide_version(dustsph.read_provenance(final))
         for s in sorted(glob.glob(os.path.join(run, "final.snap[0-9][0-9][0-9].h5"))) + [os.path.join(run, "final.h5")]:
             rows.append(snapshot_row(label, s, vol0, log))
         pcm = np.linalg.norm(log["momentum"], axis=1) if np.ndim(log["momentum"]) == 2 else np.abs(log["momentum"])
@@ -127,12 +113,7 @@ def main():
         pop = populations(a.bin, os.path.join(run, "final.h5"), run)
         ends.append((label, log["time"], eint_log, pop["m1"] / pop["m_tot"], int(pop["N_pw"]), int(pop["N_sr"]),
                      version))
-    tmp = a.csv + ".part"
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, a.csv)
+    write_csv(a.csv, rows)
 
     keys = ["run", "time", "E_int", "mean_div", "mean_curl", "f_div", "dV_over_V0", "yielded"]
     out = ["| run | t (s) | E_int (J) | mean abs(div v) (1/s) | mean abs(curl v) (1/s) | Balsara f, div-weighted | dV/V0 | yielded |",

@@ -17,37 +17,26 @@ von Mises limiter), W_g (the state-dependent shear modulus at fixed S) and
 the residual; energy_error = residual / E_kin(0).
 """
 import argparse
-import csv
 import glob
 import os
 import subprocess
 import sys
 import time
 
-import h5py
 import numpy as np
 
-RES = {"quarter": (10.4e-3, 39e-3), "half": (5.2e-3, 19.5e-3), "full": (2.6e-3, 9.75e-3)}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import RESOLUTIONS as RES  # noqa: E402
+from dustsph.plot import pyplot  # noqa: E402
+from dustsph.tables import read_csv, write_csv  # noqa: E402
+
 T_END = {"quarter": 0.3, "half": 0.2, "full": 0.3}
 LEDGER = [("time", "time"), ("E_kin", "kinetic_energy"), ("E_el", "elastic_energy"),
           ("W_visc", "work_viscosity"), ("W_comp", "work_plastic_compaction"),
           ("W_tens", "work_plastic_tension"), ("W_shear", "work_plastic_shear"),
           ("W_g", "work_shear_modulus"), ("residual", "energy_residual"), ("error", "energy_error")]
 CENSUS = [0.01, 0.02, 0.05, 0.1]
-
-
-def write_csv(path, rows):
-    tmp = path + ".part"
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, path)
-
-
-def collide_version(f):
-    return next((str(f["provenance"][k].attrs.get("version", "?")) for k in f["provenance"] if k.endswith("collide")),
-                "?")
 
 
 def cmd_run(a):
@@ -80,13 +69,11 @@ def cmd_run(a):
     subprocess.run([b("fof"), "--quiet", "--force", final, "-o", frag], check=True, stdout=subprocess.DEVNULL)
     subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with h5py.File(final) as f:
-        L = f["log"]
-        rows = [{k: "%.6e" % L[d][i] for k, d in LEDGER} for i in range(len(L["time"]))]
-        version = collide_version(f)
-        wall_run = float(f["run"].attrs["wall_seconds"])
-    with h5py.File(pop) as f:
-        p = dict(f.attrs)
+    L = dustsph.read_log(final)
+    rows = [{k: "%.6e" % L[d][i] for k, d in LEDGER} for i in range(len(L["time"]))]
+    version = dustsph.collide_version(dustsph.read_provenance(final))
+    wall_run = float(dustsph.read_run(final)["wall_seconds"])
+    p = dustsph.read_attrs(pop)
     m_tot = p["m1"] + p["m2"] + p["m_pw"] + p["m_sr"]
     write_csv(os.path.join(a.work, "ledger.csv"), rows)
     write_csv(os.path.join(a.work, "outcome.csv"), [{
@@ -99,11 +86,6 @@ def cmd_run(a):
     print("energy: %s %s sigma=%g v=%g done (%.0f s)" % (a.label, a.res, a.sigma, a.v, wall), file=sys.stderr)
 
 
-def read_csv(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
 def at_time(rows, t):
     """The last ledger row at or before t."""
     best = rows[0]
@@ -114,9 +96,7 @@ def at_time(rows, t):
 
 
 def figure(name, rows, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     t = np.array([float(r["time"]) for r in rows])
     parts = [("E_kin", "kinetic"), ("E_el", "elastic"), ("W_visc", "viscosity"), ("W_comp", "compaction"),
              ("W_tens", "tension"), ("W_shear", "von Mises"), ("W_g", "shear modulus (W_g)")]

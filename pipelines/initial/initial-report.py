@@ -9,12 +9,13 @@ import argparse
 import glob
 import os
 import re
+import sys
 
-import h5py
 import numpy as np
 
-# The paper's Table 1: algorithmic phi_sigma -> phi_sigma from the FWHM.
-PAPER_FWHM = {0.01: 0.0085, 0.02: 0.018, 0.03: 0.027, 0.04: 0.034, 0.05: 0.042}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import FWHM as PAPER_FWHM  # noqa: E402  (Table 1: algorithmic phi_sigma -> from the FWHM)
 
 
 def read_row(path):
@@ -57,9 +58,8 @@ def sampling_check(sizes, repeats=200):
 
 def effective_clumps(path):
     """Number of clumps, and (sum V_k)^2 / sum V_k^2 over the clump volumes V_k."""
-    with h5py.File(path, "r") as f:
-        p = f["particles"]
-        vol = np.bincount(p["clump"][...], weights=p["mass"][...] / p["density"][...])
+    p = dustsph.read_particles(path, ("clump", "mass", "density"))
+    vol = np.bincount(p["clump"], weights=p["mass"] / p["density"])
     return len(vol), float(vol.sum() ** 2 / (vol ** 2).sum())
 
 
@@ -74,9 +74,9 @@ def main():
     seeds = {}
     for path in sorted(glob.glob(os.path.join(a.runs, "sigma_0.03_seed*.txt"))):
         seeds[int(re.search(r"seed(\d+)", path).group(1))] = read_row(path)
-    with h5py.File(os.path.join(a.runs, "grid.h5"), "r") as f:
-        body = f["particles/body"][...]
-        mass = float(f["particles/mass"][0])
+    grid = dustsph.read_particles(os.path.join(a.runs, "grid.h5"), ("body", "mass"))
+    body = grid["body"]
+    mass = float(grid["mass"][0])
     n_t, n_p = int((body == 0).sum()), int((body == 1).sum())
     n_clumps, n_eff = effective_clumps(os.path.join(a.runs, "sigma_0.03.h5"))
     check = sampling_check([1000, 3000, 100000])

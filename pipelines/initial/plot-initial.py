@@ -11,28 +11,28 @@ into --out. Used by `make initial` (pipelines/Makefile).
 """
 import argparse
 import os
+import sys
 
-import h5py
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import RHO_S  # noqa: E402  (matrix density [kg/m^3], MODEL.md Sect. 1)
+from dustsph.plot import pyplot  # noqa: E402
 
-RHO_S = 2000.0  # matrix density [kg/m^3] (MODEL.md Sect. 1)
+plt = pyplot()
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        p = f["particles"]
-        return {
-            "pos": p["position"][...],
-            "body": p["body"][...],
-            "mass": p["mass"][...],
-            "phi": p["density"][...] / RHO_S,
-            "volume": p["mass"][...] / p["density"][...],
-            "dx": float(f.attrs["lattice_spacing"]),
-        }
+    p = dustsph.read_particles(path, ("position", "body", "mass", "density"))
+    return {
+        "pos": p["position"],
+        "body": p["body"],
+        "mass": p["mass"],
+        "phi": p["density"] / RHO_S,
+        "volume": p["mass"] / p["density"],
+        "dx": float(p.attrs["lattice_spacing"]),
+    }
 
 
 def fig1(data, sigmas, path):

@@ -4,15 +4,15 @@ time for each resolution, speed and variant, beside the paper's values for
 homogeneous bodies (Table 2: m1 = 3.56 of 3.56 kg at 10 m/s, 1.92 kg at
 12.5 m/s, i.e. m1/m_tot = 1.00 and 0.54)."""
 import argparse
-import csv
 import os
+import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dustsph.paper import HOMOGENEOUS as PAPER  # noqa: E402  (m1/m_tot, N_pw: Table 2, phi_sigma = 0)
+from dustsph.plot import pyplot  # noqa: E402
+from dustsph.tables import read_csv as load  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
-PAPER = {"10": (1.00, 17), "12.5": (0.54, 123)}  # m1/m_tot, N_pw (Table 2, phi_sigma = 0)
+plt = pyplot()
 VARIANTS = [
     ("default", "the default of its collide version (docs/collide.md): support h, alpha = 1, beta = 2, the paper's limiter, "
                 "plastic update once a step; since 338f0cf with Balsara's switch of the viscosity, before it without"),
@@ -28,11 +28,6 @@ VARIANTS = [
 def cell(row, key, fmt):
     """A CSV value formatted, or a dash where an older CSV lacks the column."""
     return fmt % float(row[key]) if row.get(key) not in (None, "") else "-"
-
-
-def load(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
 
 
 def main():

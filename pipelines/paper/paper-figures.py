@@ -11,58 +11,40 @@ OUT/README.md).
   paper-figures.py --paper pipelines/paper/paper_values.csv --out docs/paper --res full --runs docs/paper/runs/*.h5
 """
 import argparse
-import csv
 import math
 import os
-import re
 import sys
 import warnings
 
-import h5py
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import M_PROJECTILE as PAPER_MP, M_TARGET as PAPER_MT, paper_values  # noqa: E402
+from dustsph.plot import pyplot  # noqa: E402
+
+plt = pyplot()
 
 POPS = [("m1", "E1", "largest (1)"), ("m2", "E2", "second (2)"), ("m_pw", "E_pw", "power law (pw)"),
         ("m_sr", "E_sr", "sub-resolution (sr)")]
-PAPER_MT, PAPER_MP = 238238 * 1.2303e-5, 51477 * 1.2303e-5
 COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"]
-
-
-def sattr(x):
-    return x.decode() if isinstance(x, bytes) else (x.item() if isinstance(x, np.generic) else x)
 
 
 def read_digest(path):
     """A run digest: fourpop's attributes, the power-law curve, and the name's sigma, v0, seed."""
-    with h5py.File(path, "r") as f:
-        r = {k: sattr(f.attrs[k]) for k in f.attrs}
-        pl = f["power_law"]
-        for k in ("x", "y", "y_fit"):
-            r["pl_" + k] = pl[k][()] if k in pl else np.array([])
-    m = re.search(r"sigma([^_]+)_v([^_]+)_seed(\d+)$", r["run"])
-    r.update(sigma=float(m.group(1)), v=float(m.group(2)), seed=int(m.group(3)), dir=path)
+    d = dustsph.read_digest(path)
+    r = dict(d.attrs)
+    pl = d["power_law"]
+    for k in ("x", "y", "y_fit"):
+        r["pl_" + k] = pl[k] if k in pl else np.array([])
+    sigma, v, seed = dustsph.run_name_values(r["run"])
+    r.update(sigma=sigma, v=v, seed=seed, dir=path, digest=d)
     return r
 
 
-def read_group(path, group):
-    """Every dataset and attribute of one group of a digest."""
-    with h5py.File(path, "r") as f:
-        g = f[group]
-        out = {k: g[k][()] for k in g if isinstance(g[k], h5py.Dataset)}
-        out.update({k: sattr(v) for k, v in g.attrs.items()})
-    return out
-
-
-def read_paper(path):
-    rows = {}
-    with open(path) as fh:
-        for row in csv.DictReader(line for line in fh if not line.startswith("#")):
-            rows[(round(float(row["phi_sigma"]), 6), round(float(row["v0"]), 6))] = {
-                k: (float(v) if k != "note" else v) for k, v in row.items()}
-    return rows
+def read_group(r, group):
+    """Every dataset and attribute of one group of a run's digest."""
+    return r["digest"].group(group).flat()
 
 
 def panel_grid(n):
@@ -80,7 +62,7 @@ def main():
     a = ap.parse_args()
     warnings.filterwarnings("ignore", message="All-NaN")
     os.makedirs(a.out, exist_ok=True)
-    paper = read_paper(a.paper)
+    paper = paper_values(a.paper)
 
     runs = [read_digest(p) for p in a.runs]
     if not runs:
@@ -111,7 +93,7 @@ def main():
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
     widths = []
     for i, s in enumerate(ref_sigmas):
-        ini = read_group(first[(s, v_ref)]["dir"], "initial")
+        ini = read_group(first[(s, v_ref)], "initial")
         fine, counts = ini["phi_edges"], ini["phi_counts"].astype(float)
         centres = 0.5 * (fine[1:] + fine[:-1])
         n_all = counts.sum()
@@ -140,7 +122,7 @@ def main():
     rows, cols = panel_grid(len(ref_sigmas))
     fig, axs = plt.subplots(rows, cols, figsize=(max(6.5, 3.3 * cols), 3.2 * rows + 0.5), squeeze=False)
     for ax, s in zip(axs.flat, ref_sigmas):
-        sl = read_group(first[(s, v_ref)]["dir"], "initial/slice")
+        sl = read_group(first[(s, v_ref)], "initial/slice")
         dx = sl["dx"]
         sc = ax.scatter(sl["along"], sl["across"], c=sl["phi"], marker="s",
                         s=(0.9 * 3.0 * 72 * dx / max(1e-9, np.ptp(sl["along"]) + dx)) ** 2,
@@ -164,7 +146,7 @@ def main():
     nfrag = []
     for ax, s in zip(axs.flat, ref_sigmas):
         r = first[(s, v_ref)]
-        view = read_group(r["dir"], "final/view")
+        view = read_group(r, "final/view")
         img, lim, sizes = view["fragment"], float(view["extent"]), view["fragment_n_particles"]
         cmap = plt.get_cmap("tab20")
         rgba = np.ones(img.shape + (4,))
@@ -253,12 +235,12 @@ def main():
             if (s, v) not in first:
                 continue
             r = first[(s, v)]
-            fr = read_group(r["dir"], "fragments")
+            fr = read_group(r, "fragments")
             m, ph = fr["mass"], fr["mean_filling_factor"]
             o = np.argsort(ph)
             cum = np.cumsum(m[o]) / m.sum()
             ax.step(np.r_[ph[o][0], ph[o]], np.r_[0.0, cum], where="post", label="phi_sigma = %g" % s)
-            fin = read_group(r["dir"], "final")
+            fin = read_group(r, "final")
             centres = 0.5 * (fin["phi_edges"][1:] + fin["phi_edges"][:-1])
             above_p = fin["phi_mass"][centres >= 0.42].sum() / fin["phi_mass"].sum()
             med.append((s, v, float(ph[o][np.searchsorted(cum, 0.5)]), float(m[ph >= 0.42].sum() / m.sum()),

@@ -16,64 +16,50 @@ attributes and collide's /run group, committed under OUT/runs/), and writes
       --runs OUT/runs/*.h5 --missing NAME...   (runs of the sweep not yet complete)
 """
 import argparse
-import csv
 import math
 import os
 import re
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import M_PROJECTILE, M_TARGET, N_PARTICLES_TEXT, RESOLUTION_TEXT, paper_values  # noqa: E402
+from dustsph.physics import spearman  # noqa: E402
+from dustsph.tables import fmt, short, signed, write_csv as write_table  # noqa: E402
 
 T2 = ["phi_sigma", "v0", "E_tot", "m1", "E1", "m2", "E2", "m_pw", "E_pw", "N_pw", "m_sr", "E_sr", "N_sr"]
 T3 = ["phi_sigma", "v0", "kappa", "kappa_err", "mu", "mu_err"]
 QUANT2 = T2[2:]
 QUANT3 = ["kappa", "mu"]
-RES_TEXT = {
-    "full": "full (the paper's: dx = 2.6 mm, h = 9.75 mm)",
-    "half": "half (dx = 5.2 mm, h = 19.5 mm)",
-    "quarter": "quarter (dx = 10.4 mm, h = 39 mm)",
-    "scene": "the scene's own (see the command)",
-}
-
-
-def attr(f, k):
-    v = f.attrs[k]
-    if isinstance(v, bytes):
-        return v.decode()
-    if isinstance(v, np.generic):
-        return v.item()
-    return v
 
 
 def read_run(path):
     """One run digest (pipelines/paper/run-digest.py) -> dict of its numbers."""
     r = {"dir": path}
-    with h5py.File(path, "r") as f:
-        for k in T2 + ["kappa", "kappa_err", "mu", "mu_err", "m_target", "m_projectile",
-                       "n_particles", "n_fragments", "time", "outcome", "fit_status"]:
-            r[k] = attr(f, k)
-        r["name"] = attr(f, "run")
-        toml = f["parameters"].attrs["toml"]
-        toml = toml.decode() if isinstance(toml, bytes) else str(toml)
-        r["commands"] = []
-        for k in sorted(f["provenance"]):
-            cl = f["provenance"][k].attrs.get("command_line", "")
-            r["commands"].append(cl.decode() if isinstance(cl, bytes) else str(cl))
-            if k.endswith("_collide"):
-                ver = f["provenance"][k].attrs.get("version", "")
-                r["collide_version"] = ver.decode() if isinstance(ver, bytes) else str(ver)
-        run = f["run"]
-        r["wall"] = float(run.attrs["wall_seconds"])
-        r["stop_reason"] = attr(run, "stop_reason")
-        r["t_final"] = float(run.attrs["time"])
-        r["steps"] = int(run.attrs["step"])
-        r["settled_since"] = float(run.attrs.get("settled_since", -1))
-        r["n_census"] = len(f["census/time"]) if "time" in f["census"] else 0
-        if "energy" in f:  # digests since format_version 2
-            r["energy"] = (f["energy/time"][()], f["energy/kinetic_com"][()])
-            if "work_viscosity" in f["energy"]:  # the energy ledger, since format_version 3
-                r["ledger"] = {k: f["energy"][k][()] for k in LEDGER}
+    d = dustsph.read_digest(path)
+    for k in T2 + ["kappa", "kappa_err", "mu", "mu_err", "m_target", "m_projectile",
+                   "n_particles", "n_fragments", "time", "outcome", "fit_status"]:
+        r[k] = d.attrs[k]
+    r["name"] = d.name
+    toml = d.parameters
+    r["commands"] = []
+    for rec in d.provenance:
+        r["commands"].append(str(rec.get("command_line", "")))
+        if rec["record"].endswith("_collide"):
+            r["collide_version"] = str(rec.get("version", ""))
+    run = d["run"].attrs
+    r["wall"] = float(run["wall_seconds"])
+    r["stop_reason"] = run["stop_reason"]
+    r["t_final"] = float(run["time"])
+    r["steps"] = int(run["step"])
+    r["settled_since"] = float(run.get("settled_since", -1))
+    r["n_census"] = len(d["census"]["time"]) if "time" in d["census"] else 0
+    if "energy" in d:  # digests since format_version 2
+        r["energy"] = (d["energy"]["time"], d["energy"]["kinetic_com"])
+        if "work_viscosity" in d["energy"]:  # the energy ledger, since format_version 3
+            r["ledger"] = {k: d["energy"][k] for k in LEDGER}
     m = re.search(r"_seed(\d+)$", r["name"])
     r["seed"] = int(m.group(1)) if m else int(re.search(r"^seed\s*=\s*(\d+)", toml, re.M).group(1))
     for key, name in (("spacing", "dx"), ("smoothing_length", "h"), ("t_end", "t_end")):
@@ -84,70 +70,9 @@ def read_run(path):
     return r
 
 
-def read_paper(path):
-    rows = {}
-    with open(path) as fh:
-        for row in csv.DictReader(line for line in fh if not line.startswith("#")):
-            key = (round(float(row["phi_sigma"]), 6), round(float(row["v0"]), 6))
-            rows[key] = {k: (float(v) if k != "note" else v) for k, v in row.items()}
-    return rows
-
-
-def fmt(x):
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "nan"
-    if isinstance(x, (int, np.integer)) or (isinstance(x, float) and x.is_integer() and abs(x) >= 1000):
-        return "%d" % x
-    return "%.6g" % x
-
-
-def short(x):
-    """A number for the page: 3 significant figures."""
-    if x is None or math.isnan(x):
-        return "–"
-    if abs(x) >= 1000:
-        return "%d" % round(x)
-    return "%.3g" % x
-
-
-def signed(x):
-    if x is None or math.isnan(x):
-        return "–"
-    return ("+" if x >= 0 else "") + (("%d" % round(x)) if abs(x) >= 1000 else "%.3g" % x)
-
-
-def ranks(a):
-    a = np.asarray(a, float)
-    order = np.argsort(a, kind="mergesort")
-    r = np.empty(len(a))
-    i = 0
-    while i < len(a):
-        j = i
-        while j + 1 < len(a) and a[order[j + 1]] == a[order[i]]:
-            j += 1
-        r[order[i:j + 1]] = (i + j) / 2.0
-        i = j + 1
-    return r
-
-
-def spearman(x, y):
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
-    if len(x) < 2:
-        return math.nan
-    rx, ry = ranks(x), ranks(y)
-    if rx.std() == 0 or ry.std() == 0:
-        return 0.0
-    return float(np.corrcoef(rx, ry)[0, 1])
-
-
 def write_csv(path, cols, rows, res):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(cols + ["resolution", "seed"])
-        for r in rows:
-            w.writerow([fmt(r[c]) for c in cols] + [res, r["seed"]])
+    write_table(path, ([fmt(r[c]) for c in cols] + [res, r["seed"]] for r in rows),
+                header=cols + ["resolution", "seed"])
 
 
 # ---------------------------------------------------------------------------
@@ -327,7 +252,7 @@ def main():
     a = ap.parse_args()
 
     runs = sorted((read_run(d) for d in a.runs), key=lambda r: (r["v0"], r["phi_sigma"], r["seed"]))
-    paper = read_paper(a.paper)
+    paper = paper_values(a.paper)
     os.makedirs(a.out, exist_ok=True)
     missing = sorted(a.missing)
     if not runs:
@@ -377,10 +302,10 @@ def main():
       "from the runs of `pipelines/paper.mk`; the figures by `pipelines/paper/paper-figures.py`.\n")
     w("## The runs\n")
     w("| | |\n|---|---|")
-    w("| resolution | %s |" % RES_TEXT.get(a.res, a.res))
+    w("| resolution | %s |" % RESOLUTION_TEXT.get(a.res, a.res))
     w("| lattice spacing dx, smoothing length h, clump radius R_c | %.4g mm, %.4g mm, %.4g mm |" %
       (1e3 * r0["dx"], 1e3 * r0["h"], 1e3 * r0["R_c"]))
-    w("| particles | %d (the paper: 289,715) |" % r0["n_particles"])
+    w("| particles | %d (the paper: %s) |" % (r0["n_particles"], N_PARTICLES_TEXT))
     w("| m_target, m_projectile | %.4g kg, %.4g kg |" % (m_t, m_p))
     w("| runs | %d: phi_sigma in {%s} x v0 in {%s} m/s, clump seeds 1..%d (phi_sigma = 0: seed 1 only, no clumps) |" %
       (len(runs), ", ".join("%g" % s for s in sorted({k[0] for k in stats})),
@@ -496,7 +421,7 @@ def main():
     ours = findings(means, velocities, m_t, m_p, True)
     pap_tab = {k: v for k, v in paper.items() if k[1] in velocities and k[0] in {s[0] for s in stats}}
     pap_v = sorted({k[1] for k in pap_tab})
-    theirs = findings(pap_tab, pap_v, 238238 * 1.2303e-5, 51477 * 1.2303e-5, False) if pap_tab else None
+    theirs = findings(pap_tab, pap_v, M_TARGET, M_PROJECTILE, False) if pap_tab else None
     w("| # | finding | reproduced here | our numbers | the paper's numbers pass |")
     w("|---|---|---|---|---|")
     for i, (num, claim, checks) in enumerate(ours):

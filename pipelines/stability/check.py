@@ -11,10 +11,13 @@ final E_kin / E_kin(0), max speed, max filling factor, wall seconds.
 Exits 1 when an assertion fails.
 """
 import argparse
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
@@ -22,18 +25,18 @@ ap.add_argument("--ke-tol", type=float, default=1e-3)
 ap.add_argument("--name", default="")
 a = ap.parse_args()
 
-with h5py.File(a.out, "r") as f:
-    bad = [k for k in f["particles"] if f["particles"][k].dtype.kind == "f" and not np.isfinite(f["particles"][k][:]).all()]
-    log = f["log"]
-    ke = log["kinetic_energy"][:]
-    dt = log["dt"][1:]  # row 0 is the initial state
-    rho_s = [float(l.split("=")[1]) for l in f["parameters"].attrs["toml"].splitlines() if l.startswith("rho_s")][0]
-    v = f["particles/velocity"][:]
-    row = dict(name=a.name or a.out, n=len(v), steps=int(f.attrs["step"]), dt_min=dt.min(), dt_max=dt.max(),
-               ke_ratio=ke.max() / ke[0] if ke[0] > 0 else float("nan"),
-               ke_end=ke[-1] / ke[0] if ke[0] > 0 else float("nan"),
-               v_max=float(np.sqrt((v ** 2).sum(1)).max()), phi_max=float(log["density_max"][:].max() / rho_s),
-               wall=float(f["run"].attrs["wall_seconds"]))
+p = dustsph.read_particles(a.out)
+bad = [k for k in p if p[k].dtype.kind == "f" and not np.isfinite(p[k]).all()]
+log = dustsph.read_log(a.out)
+ke = log["kinetic_energy"]
+dt = log["dt"][1:]  # row 0 is the initial state
+rho_s = dustsph.rho_s(p.parameters)
+v = p["velocity"]
+row = dict(name=a.name or a.out, n=len(v), steps=int(p.attrs["step"]), dt_min=dt.min(), dt_max=dt.max(),
+           ke_ratio=ke.max() / ke[0] if ke[0] > 0 else float("nan"),
+           ke_end=ke[-1] / ke[0] if ke[0] > 0 else float("nan"),
+           v_max=float(np.sqrt((v ** 2).sum(1)).max()), phi_max=float(log["density_max"].max() / rho_s),
+           wall=float(dustsph.read_run(a.out)["wall_seconds"]))
 print("{name}\tN={n}\tsteps={steps}\tdt=[{dt_min:.3g}, {dt_max:.3g}] s\tmax Ekin/Ekin0={ke_ratio:.6f}\t"
       "end Ekin/Ekin0={ke_end:.3g}\tv_max={v_max:.4g} m/s\tphi_max={phi_max:.3f}\twall={wall:.2f} s".format(**row))
 ok = True

@@ -9,26 +9,25 @@ edit.py IN.h5 OUT.h5 fast U       the last particle gets velocity (U, 0, 0) m/s
 It copies IN and rewrites the datasets in place, so every attribute,
 /parameters and /provenance stay as they are (the edit is not recorded).
 """
-import shutil
+import os
 import sys
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dustsph.edit import edit  # noqa: E402
 
 src, dst, what, value = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-shutil.copy(src, dst)
-with h5py.File(dst, "r+") as f:
-    x, v = f["particles/position"], f["particles/velocity"]
+if what not in ("approach", "far", "fast"):
+    sys.exit("edit.py: unknown edit " + what)
+with edit(dst, copy_from=src) as f:
     if what == "approach":
-        vv = v[:]
+        vv = f.get("particles/velocity")
         vv[0], vv[1] = [value, 0, 0], [-value, 0, 0]
-        v[...] = vv
+        f.put("particles/velocity", vv)
     elif what == "far":
-        xx = x[:]
+        xx = f.get("particles/position")
         xx[-1, 0] += value
-        x[...] = xx
-    elif what == "fast":
-        vv = v[:]
-        vv[-1] = [value, 0, 0]
-        v[...] = vv
+        f.put("particles/position", xx)
     else:
-        sys.exit("edit.py: unknown edit " + what)
+        vv = f.get("particles/velocity")
+        vv[-1] = [value, 0, 0]
+        f.put("particles/velocity", vv)

@@ -9,13 +9,15 @@ previous piece's output): their logs are drawn as one curve.
 Time is in sound-crossing times 2R / c_L (R = 0.05 m, c_L = 17.8 m/s).
 """
 import argparse
+import os
+import sys
 
-import h5py
-import matplotlib
 import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+
+plt = dustsph.plot.pyplot()
 
 ap = argparse.ArgumentParser()
 ap.add_argument("runs", nargs="+")
@@ -29,8 +31,8 @@ for spec in a.runs:
     paths, label = spec.split(":", 1)
     t, ke = [], []
     for path in paths.split("+"):
-        with h5py.File(path, "r") as f:
-            t.append(f["log/time"][:]), ke.append(f["log/kinetic_energy"][:])
+        log = dustsph.read_log(path)
+        t.append(log["time"]), ke.append(log["kinetic_energy"])
     t, ke = np.concatenate(t), np.concatenate(ke)
     ax.semilogy(t / crossing, np.maximum(ke, 1e-40), lw=1, label=label)
 ax.set_xlabel("time / sound-crossing time 2R/c_L (%.2f ms)" % (crossing * 1e3))

@@ -15,10 +15,13 @@ when fof found more than one fragment.
 """
 import argparse
 import json
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("inp")
@@ -30,43 +33,39 @@ ap.add_argument("--json")
 a = ap.parse_args()
 
 
-def com(f):
-    m, x, v = f["particles/mass"][:], f["particles/position"][:], f["particles/velocity"][:]
+def com(p):
+    m, x, v = p["mass"], p["position"], p["velocity"]
     return (m[:, None] * x).sum(0) / m.sum(), (m[:, None] * v).sum(0) / m.sum()
 
 
-with h5py.File(a.inp, "r") as fi, h5py.File(a.out, "r") as fo:
-    log = fo["log"]
-    t, ke, dt = log["time"][:], log["kinetic_energy"][:], log["dt"][1:]
-    v = fo["particles/velocity"][:]
-    speed = np.sqrt((v ** 2).sum(1))
-    m = fo["particles/mass"][:]
-    r = dict(
-        particles=int(len(m)), steps=int(fo.attrs["step"]), t_end=float(fo.attrs["time"]),
-        dt_min=float(dt.min()), dt_max=float(dt.max()),
-        # from IN, so that OUT may continue an earlier run
-        ke_initial=float(0.5 * (fi["particles/mass"][:] * (fi["particles/velocity"][:] ** 2).sum(1)).sum()), ke_max=float(ke.max()), t_ke_max=float(t[ke.argmax()]), ke_end=float(ke[-1]),
-        v_max_end=float(speed.max()), v_rms_end=float(np.sqrt((m * speed ** 2).sum() / m.sum())),
-        # the centre of mass against where its initial velocity takes it
-        com_drift=float(np.linalg.norm(com(fo)[0] - com(fi)[0] - com(fi)[1] * (fo.attrs["time"] - fi.attrs["time"]))),
-        v_com_initial=float(np.linalg.norm(com(fi)[1])),
-        density_min=float(log["density_min"][:].min()), density_max=float(log["density_max"][:].max()),
-        density_min_0=float(log["density_min"][0]), density_max_0=float(log["density_max"][0]),
-        finite=bool(all(np.isfinite(fo["particles"][k][:]).all() for k in fo["particles"]
-                        if fo["particles"][k].dtype.kind == "f")),
-        wall=float(fo["run"].attrs["wall_seconds"]),
-    )
+fi, fo = dustsph.read_particles(a.inp), dustsph.read_particles(a.out)
+log = dustsph.read_log(a.out)
+t, ke, dt = log["time"], log["kinetic_energy"], log["dt"][1:]
+v = fo["velocity"]
+speed = np.sqrt((v ** 2).sum(1))
+m = fo["mass"]
+r = dict(
+    particles=int(len(m)), steps=int(fo.attrs["step"]), t_end=float(fo.attrs["time"]),
+    dt_min=float(dt.min()), dt_max=float(dt.max()),
+    # from IN, so that OUT may continue an earlier run
+    ke_initial=float(0.5 * (fi["mass"] * (fi["velocity"] ** 2).sum(1)).sum()), ke_max=float(ke.max()), t_ke_max=float(t[ke.argmax()]), ke_end=float(ke[-1]),
+    v_max_end=float(speed.max()), v_rms_end=float(np.sqrt((m * speed ** 2).sum() / m.sum())),
+    # the centre of mass against where its initial velocity takes it
+    com_drift=float(np.linalg.norm(com(fo)[0] - com(fi)[0] - com(fi)[1] * (fo.attrs["time"] - fi.attrs["time"]))),
+    v_com_initial=float(np.linalg.norm(com(fi)[1])),
+    density_min=float(log["density_min"].min()), density_max=float(log["density_max"].max()),
+    density_min_0=float(log["density_min"][0]), density_max_0=float(log["density_max"][0]),
+    finite=bool(all(np.isfinite(fo[k]).all() for k in fo if fo[k].dtype.kind == "f")),
+    wall=float(dustsph.read_run(a.out)["wall_seconds"]),
+)
 if a.fof:
-    with h5py.File(a.fof, "r") as ff:
-        r["fragments"] = int(ff["particles/fragment"][:].max() + 1)
+    r["fragments"] = int(dustsph.read_particles(a.fof, ("fragment",))["fragment"].max() + 1)
 for k, val in r.items():
     print(f"{k}\t{val:.6g}" if isinstance(val, float) else f"{k}\t{val}")
 if a.json:
     json.dump(r, open(a.json, "w"), indent=1)
 if a.plot:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dustsph.plot.pyplot()
     crossing = 2 * 0.05 / 17.8
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     ax.semilogy(t / crossing, np.maximum(ke, 1e-300), lw=1)

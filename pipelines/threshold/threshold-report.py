@@ -11,39 +11,32 @@ usage: threshold-report.py --out docs/outcome/threshold.md --figure F.png
                            --notes pipelines/threshold_notes.md DIR...
 """
 import argparse
-import csv
 import os
 import sys
 
-import h5py
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import THRESHOLD_TEXT as PAPER  # noqa: E402
+from dustsph.plot import pyplot  # noqa: E402
+from dustsph.tables import read_csv  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-PAPER = "the paper: sticks at 10 (m1/m_tot 1.00), fragments at 12.5 m/s (0.54); its companion: breaks between 11.5 and 12.5"
+plt = pyplot()
 
 
 def e_com(grid):
-    """Kinetic energy of the centre-of-mass motion [J]: what a merged body keeps."""
-    with h5py.File(grid) as f:
-        m = f["particles/mass"][:]
-        v = f["particles/velocity"][:]
-    p = (m[:, None] * v).sum(0)
-    e0 = 0.5 * (m * (v ** 2).sum(1)).sum()
-    return float((p ** 2).sum() / (2 * m.sum())), float(e0)
+    """Kinetic energy of the centre-of-mass motion and the whole [J]: what a merged body keeps."""
+    p = dustsph.read_particles(grid, ("mass", "velocity"))
+    return dustsph.bulk_energy(p["mass"], p["velocity"])
 
 
 def load(d):
-    with open(os.path.join(d, "threshold.csv")) as f:
-        th = next(csv.DictReader(f))
+    th = read_csv(os.path.join(d, "threshold.csv"))[0]
     runs = []
     for name in os.listdir(d):
         rf = os.path.join(d, name, "row.csv")
         if not os.path.exists(rf):
             continue
-        with open(rf) as f:
-            r = next(csv.DictReader(f))
+        r = read_csv(rf)[0]
         ecom, e0 = e_com(os.path.join(d, name, "grid.h5"))
         r["E_left"] = float(r["E_tot"]) - ecom
         r["E_left_frac"] = r["E_left"] / (e0 - ecom)

@@ -17,36 +17,27 @@ to the run's grid (as threshold.py's run directories) and WORK/threshold.csv:
 usage: threshold-row.py --res full --sigma 0 --label default --work DIR 10=RUN10 12.5=RUN12.5
 """
 import argparse
-import csv
 import os
 import sys
 
-import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.tables import read_csv, write_csv  # noqa: E402  (CSV files, written atomically)
 from threshold import FRAG, STICK, collide_version  # noqa: E402  (the bisection's criteria)
 
 
 def run_row(v, d):
     """The final census of one outcome run, in threshold.py's row format."""
-    with open(os.path.join(d, "outcome.csv")) as f:
-        last = list(csv.DictReader(f))[-1]
-    with h5py.File(os.path.join(d, "final.h5")) as f:
-        wall = float(f["run"].attrs["wall_seconds"])
-        version = collide_version(f)
+    last = read_csv(os.path.join(d, "outcome.csv"))[-1]
+    final = os.path.join(d, "final.h5")
+    wall = float(dustsph.read_run(final)["wall_seconds"])
+    version = collide_version(final)
     return {"v0": "%g" % v, "m1_over_mtot": "%.4f" % float(last["m1_over_mtot"]),
             "m2_over_mtot": "%.4f" % float(last["m2_over_mtot"]), "N_pw": last["N_pw"], "N_sr": last["N_sr"],
             "E_tot": "%.3f" % float(last["E_tot"]), "wall_s": "%.0f" % wall,
             "threads": os.environ.get("OMP_NUM_THREADS", ""), "collide_version": version}
-
-
-def write_csv(path, header, rows):
-    """Header and rows to path, atomically."""
-    with open(path + ".part", "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(header)
-        w.writerows(rows)
-    os.replace(path + ".part", path)
 
 
 def main():
@@ -71,13 +62,14 @@ def main():
         # grid for the report's centre-of-mass energy)
         d = os.path.join(args.work, "v" + r["v0"])
         os.makedirs(d, exist_ok=True)
-        write_csv(os.path.join(d, "row.csv"), list(r), [list(r.values())])
+        write_csv(os.path.join(d, "row.csv"), [list(r.values())], header=list(r), lineterminator="\n")
         link = os.path.join(d, "grid.h5")
         if not os.path.lexists(link):
             os.symlink(os.path.relpath(os.path.join(spec.split("=", 1)[1], "grid.h5"), d), link)
-    write_csv(os.path.join(args.work, "runs.csv"), list(rows[0]), [list(r.values()) for r in rows])
-    write_csv(os.path.join(args.work, "threshold.csv"), ["resolution", "phi_sigma", "v_stick", "v_frag", "label"],
-              [[args.res, "%g" % args.sigma, v_stick, v_frag, args.label]])
+    write_csv(os.path.join(args.work, "runs.csv"), [list(r.values()) for r in rows], header=list(rows[0]),
+              lineterminator="\n")
+    write_csv(os.path.join(args.work, "threshold.csv"), [[args.res, "%g" % args.sigma, v_stick, v_frag, args.label]],
+              header=["resolution", "phi_sigma", "v_stick", "v_frag", "label"], lineterminator="\n")
     print("%s,%g,%s,%s,%s" % (args.res, args.sigma, v_stick, v_frag, args.label))
 
 

@@ -19,26 +19,22 @@ usage: threshold.py --bin BIN --scene paper.toml --res half --sigma 0.02
                     [--set key=value ...]
 """
 import argparse
-import csv
 import os
 import subprocess
 import sys
 import time
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.paper import RESOLUTIONS as RES  # noqa: E402  (lattice spacing dx, smoothing length h [m])
+from dustsph.tables import read_csv, write_csv  # noqa: E402
 
-RES = {  # resolution: lattice spacing dx and smoothing length h = 3.75 dx [m]
-    "quarter": (10.4e-3, 39e-3),
-    "half": (5.2e-3, 19.5e-3),
-    "full": (2.6e-3, 9.75e-3),
-}
 STICK, FRAG = 0.95, 0.80  # m1/m_tot criteria of a sticking and a fragmenting run
 
 
-def collide_version(f):
-    """The collide version in the provenance of an open particle file."""
-    return next((str(f["provenance"][k].attrs.get("version", "?")) for k in f["provenance"] if k.endswith("collide")),
-                "?")
+def collide_version(path):
+    """The collide version in the provenance of a file."""
+    return dustsph.collide_version(dustsph.read_provenance(path))
 
 
 def run(args, v):
@@ -46,8 +42,7 @@ def run(args, v):
     d = os.path.join(args.work, "v%g" % v)
     row_file = os.path.join(d, "row.csv")
     if os.path.exists(row_file):
-        with open(row_file) as f:
-            return next(csv.DictReader(f))
+        return read_csv(row_file)[0]
     os.makedirs(d, exist_ok=True)
     b = lambda tool: os.path.join(args.bin, tool)
     dx, h = RES[args.res]
@@ -77,22 +72,15 @@ def run(args, v):
     subprocess.run([b("fof"), "--quiet", "--force", final, "-o", frag], check=True)
     subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with h5py.File(pop) as f:
-        a = dict(f.attrs)
-    with h5py.File(final) as f:
-        version = collide_version(f)
+    a = dustsph.read_attrs(pop)
+    version = collide_version(final)
     m_tot = a["m1"] + a["m2"] + a["m_pw"] + a["m_sr"]
     row = {"v0": "%g" % v, "m1_over_mtot": "%.4f" % (a["m1"] / m_tot), "m2_over_mtot": "%.4f" % (a["m2"] / m_tot),
            "N_pw": int(a["N_pw"]), "N_sr": int(a["N_sr"]), "E_tot": "%.3f" % a["E_tot"], "wall_s": "%.0f" % wall,
            "threads": os.environ.get("OMP_NUM_THREADS", ""), "collide_version": version}
     for big in (final, frag):  # keep the small files only
         os.remove(big)
-    tmp = row_file + ".part"
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(row))
-        w.writeheader()
-        w.writerow(row)
-    os.replace(tmp, row_file)
+    write_csv(row_file, [row])
     print("%s %s sigma=%g v=%g: m1/m_tot %s, N_pw %s, N_sr %s (%s s)" % (args.label, args.res, args.sigma, v,
           row["m1_over_mtot"], row["N_pw"], row["N_sr"], row["wall_s"]), file=sys.stderr)
     return row
@@ -141,13 +129,9 @@ def main():
     for name in sorted(os.listdir(args.work)):
         rf = os.path.join(args.work, name, "row.csv")
         if os.path.exists(rf):
-            with open(rf) as f:
-                rows.append(next(csv.DictReader(f)))
+            rows.append(read_csv(rf)[0])
     rows.sort(key=lambda r: float(r["v0"]))
-    with open(os.path.join(args.work, "runs.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(os.path.join(args.work, "runs.csv"), rows)
     fmt = lambda v: v if isinstance(v, str) else "%g" % v
     with open(os.path.join(args.work, "threshold.csv"), "w") as f:
         f.write("resolution,phi_sigma,v_stick,v_frag,label\n")

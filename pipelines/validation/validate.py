@@ -13,36 +13,38 @@ fails):
   compaction    SNAP...            (e) dust between pistons follows Sigma(phi)
   report        JSON... -o MD      docs/validation.md from the JSON results
 
-Run with /usr/bin/python3 (numpy, h5py, matplotlib, scipy).
+Run with /usr/bin/python3 (numpy, h5py, matplotlib, scipy; the files are read with python/dustsph).
 """
 import argparse
 import json
 import math
 import os
 import sys
-import tomllib
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dustsph  # noqa: E402
+from dustsph.edit import edit  # noqa: E402
+from dustsph.plot import pyplot as plt  # noqa: E402
 
 XX, XY, XZ, YY, YZ, ZZ = range(6)
 
 
 # ----------------------------------------------------------------------------- I/O
 def load(path):
-    with h5py.File(path, "r") as f:
-        p = f["particles"]
-        d = {k: p[k][...] for k in ("id", "body", "position", "velocity", "mass", "density",
-                                     "reference_filling_factor", "deviatoric_stress")}
-        d["time"] = float(f.attrs["time"])
-        d["h"] = float(f.attrs["smoothing_length"])
-        d["dx"] = float(f.attrs["lattice_spacing"])
-        d["scene"] = tomllib.loads(f["parameters"].attrs["toml"])
-        if "log" in f:
-            d["log"] = {k: f["log"][k][...] for k in f["log"]}
-        if "fragments" in f:
-            d["fragments"] = {k: f["fragments"][k][...] for k in f["fragments"]}
-            d["fragment"] = p["fragment"][...]
+    p = dustsph.read_particles(path)
+    d = {k: p[k] for k in ("id", "body", "position", "velocity", "mass", "density",
+                           "reference_filling_factor", "deviatoric_stress")}
+    d["time"] = float(p.attrs["time"])
+    d["h"] = float(p.attrs["smoothing_length"])
+    d["dx"] = float(p.attrs["lattice_spacing"])
+    d["scene"] = dustsph.scene(p.parameters)
+    if dustsph.has(path, "log"):
+        d["log"] = dict(dustsph.read_log(path))
+    if dustsph.has(path, "fragments"):
+        d["fragments"] = dict(dustsph.read_fragments(path))
+        d["fragment"] = p["fragment"]
     order = np.argsort(d["id"])
     for k in ("id", "body", "position", "velocity", "mass", "density", "reference_filling_factor",
               "deviatoric_stress"):
@@ -62,13 +64,6 @@ def finish(args, name, result, ok):
                      for k, v in result.items() if not isinstance(v, (list, dict)))
     print(line)
     return 0 if ok else 1
-
-
-def plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as p
-    return p
 
 
 def kinetic(d):
@@ -196,26 +191,23 @@ def elastic_speeds(scene):
 
 
 def cmd_wave_init(args):
-    import shutil
-    shutil.copyfile(args.grid, args.output + ".part")
-    with h5py.File(args.output + ".part", "r+") as f:
-        scene = tomllib.loads(f["parameters"].attrs["toml"])
+    scene = dustsph.scene(dustsph.read_parameters(args.grid))
+    with edit(args.output + ".part", copy_from=args.grid) as f:
         c_L, _, K, mu, rho0 = elastic_speeds(scene)
         size = scene["box"]["size"]
-        p = f["particles"]
-        x = p["position"][:, 0]
+        x = f.get("particles/position")[:, 0]
         x0 = -0.5 * size[0] + args.start * args.width
         v = args.amplitude * np.exp(-0.5 * ((x - x0) / args.width) ** 2)
         delta = v / c_L  # uniaxial strain: d rho / rho = v / c_L, moving towards +x
-        vel = p["velocity"][...]
+        vel = f.get("particles/velocity")
         vel[:, 0] = v
-        p["velocity"][...] = vel
-        p["density"][...] = rho0 * (1 + delta)
+        f.put("particles/velocity", vel)
+        f.put("particles/density", rho0 * (1 + delta))
         S = np.zeros((len(x), 6))
         S[:, XX] = -4.0 / 3.0 * mu * delta  # S = 2 mu (eps - tr eps / 3), eps_xx = -delta
         S[:, YY] = S[:, ZZ] = 2.0 / 3.0 * mu * delta
-        p["deviatoric_stress"][...] = S
-        f.attrs["wave_x0"] = x0
+        f.put("particles/deviatoric_stress", S)
+        f.set_attr("wave_x0", x0)
     os.replace(args.output + ".part", args.output)
     print(f"wave-init: pulse at x0 = {x0:.4g} m, width {args.width:.3g} m, amplitude {args.amplitude:.3g} m/s, "
           f"c_L = {c_L:.5g} m/s")

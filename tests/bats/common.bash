@@ -5,6 +5,8 @@ load '/usr/lib/bats/bats-file/load'
 
 ROOT="$(cd "$BATS_TEST_DIRNAME/../.." && pwd)"
 export PATH="$ROOT/bin:$PATH"
+# The Python package of the reports (python/dustsph), for the tests' own scripts.
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
 SCENES="$ROOT/pipelines/scenes"
 DATA="$ROOT/data_small"
 

@@ -25,16 +25,16 @@ PYEOF
 # than 1.2 h from its surface) against $1 and $2, within 5 % of 6 /s.
 measures() {
   $PY - "$ROOT/pipelines/dissipation" "$1" "$2" <<'PYEOF'
-import sys, h5py, numpy as np
+import sys, numpy as np
 sys.path.insert(0, sys.argv[1])
-import dissipation
-with h5py.File("flow.h5") as f:
-    h = float(f.attrs["smoothing_length"])
-    x = f["particles/position"][:]
-    target = f["particles/body"][:] == 0
-    r = np.linalg.norm(x - x[target].mean(0), axis=1)
-    inner = target & (r < r[target].max() - 1.2 * h)
-    div, curl = dissipation.velocity_gradient_measures(f)
+import dissipation, dustsph
+p = dustsph.read_particles("flow.h5")
+h = float(p.attrs["smoothing_length"])
+x = p["position"]
+target = p["body"] == 0
+r = np.linalg.norm(x - x[target].mean(0), axis=1)
+inner = target & (r < r[target].max() - 1.2 * h)
+div, curl = dissipation.velocity_gradient_measures(p)
 print("div %.4f curl %.4f inner %d" % (np.median(div[inner]), np.median(curl[inner]), inner.sum()))
 assert abs(np.median(div[inner]) - float(sys.argv[2])) <= 0.05 * 6.0
 assert abs(np.median(curl[inner]) - float(sys.argv[3])) <= 0.05 * 6.0

@@ -47,3 +47,15 @@ print-dirs: ; @echo $(LIB_DIRS)' 2>/dev/null)
     case "$f" in *.cpp|*.sh) ;; *) fail "tools/ holds $f" ;; esac
   done
 }
+
+@test "h5py is imported only inside python/dustsph, and every pipeline script imports the package" {
+  cd "$ROOT"
+  run grep -rlE '^\s*(import h5py|from h5py)' --include='*.py' pipelines tools tests/make-test-data.py tests/bats/helpers python
+  assert_success
+  assert_output --regexp '^(python/dustsph/[a-z_]+\.py\s*)+$'
+  # the report and analysis scripts of the pipelines (bench/ reads text files only)
+  for f in pipelines/*/*.py; do
+    case "$f" in pipelines/bench/*) continue ;; esac
+    grep -qE '^\s*(import dustsph|from dustsph)' "$f" || fail "$f does not use python/dustsph"
+  done
+}

@@ -10,10 +10,13 @@ work that plastic compaction took. Prints that sum, the run's
 /log/work_plastic_compaction at its end and their relative difference.
 Usage: compaction_work.py INPUT.h5 OUTPUT.h5 [BODY ...]  (bodies to count)
 """
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "python"))
+import dustsph  # noqa: E402
 
 # MODEL.md Sect. 1, the paper's constants (Eqs. 5-6)
 RHO_S, K0, PHI_RBD, GAMMA = 2000.0, 4.5e3, 0.15, 4.0
@@ -43,21 +46,20 @@ def path_work(m, phi_i, phi_end, n=4000):
 
 
 def main():
-    fin, fout = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+    pin, pout = dustsph.read_particles(sys.argv[1]), dustsph.read_particles(sys.argv[2])
     bodies = [int(b) for b in sys.argv[3:]]
-    pin, pout = fin["particles"], fout["particles"]
-    order_in = np.argsort(pin["id"][:])
-    order_out = np.argsort(pout["id"][:])
-    m = pout["mass"][:][order_out]
-    phi_i = pin["density"][:][order_in] / RHO_S
-    phi = pout["density"][:][order_out] / RHO_S
-    phi0 = pout["reference_filling_factor"][:][order_out]
-    body = pout["body"][:][order_out]
+    order_in = np.argsort(pin["id"])
+    order_out = np.argsort(pout["id"])
+    m = pout["mass"][order_out]
+    phi_i = pin["density"][order_in] / RHO_S
+    phi = pout["density"][order_out] / RHO_S
+    phi0 = pout["reference_filling_factor"][order_out]
+    body = pout["body"][order_out]
     keep = np.isin(body, bodies) if bodies else np.ones(len(m), bool)
     compacted = keep & (phi0 > phi_i * (1 + 1e-9))
     expected = sum(path_work(m[a], phi_i[a], phi[a]) - line_energy(m[a], phi[a], phi0[a])
                    for a in np.flatnonzero(compacted))
-    booked = fout["log"]["work_plastic_compaction"][-1]
+    booked = dustsph.read_log(sys.argv[2])["work_plastic_compaction"][-1]
     print(f"compacted {compacted.sum()} expected {expected:.6e} booked {booked:.6e} "
           f"relative {(booked - expected) / expected:.3e}")
 
