@@ -36,7 +36,7 @@ TEST_SRC := $(wildcard tests/unit/*.cpp)
 TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=$(BUILD)/tests/%.o)
 LIBA     := $(BUILD)/libdustsph.a
 
-.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
+.PHONY: all deps test unit pytest bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
 all: $(TOOLS)
 
 deps:
@@ -76,10 +76,15 @@ $(BUILD)/unit_tests: $(TEST_OBJ) $(LIBA)
 unit: $(BUILD)/unit_tests
 	OMP_NUM_THREADS=2 $(BUILD)/unit_tests
 
+# The tests of the Python package python/dustsph (some run the tools).
+pytest: $(TOOLS)
+	/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+
 bats: $(TOOLS)
 	bats tests/bats
 
-# The README's test command: dependencies, build, unit tests, end-to-end tests.
+# The README's test command: dependencies, build, unit tests, the Python
+# package's tests, end-to-end tests.
 test: deps
 	@$(MAKE) --no-print-directory all $(BUILD)/unit_tests
 	@UNIT_TESTS=$(BUILD)/unit_tests tests/run-all.sh
