@@ -178,10 +178,10 @@ SH
   T="$R/threshold/quarter_s0_default"
   run "${P[@]}" "$T/threshold.csv"
   assert_success
-  assert_line --regexp "^ */usr/bin/python3 \.\./tools/threshold\.py --bin \.\./bin --scene scenes/paper\.toml --res quarter --sigma 0 "
+  assert_line --regexp "^ */usr/bin/python3 \.\./pipelines/threshold/threshold\.py --bin \.\./bin --scene scenes/paper\.toml --res quarter --sigma 0 "
   run "${P[@]}" "$T/threshold.csv" LAUNCH="srun -c16" SUBMIT=sbatch SBATCH_ARGS=-t60
   assert_success
-  assert_line --regexp "^mkdir -p $T && sbatch --wait --job-name=$T --dependency=singleton --output=$T/slurm-%j\.out -t60 --wrap 'srun -c16 /usr/bin/python3 \.\./tools/threshold\.py "
+  assert_line --regexp "^mkdir -p $T && sbatch --wait --job-name=$T --dependency=singleton --output=$T/slurm-%j\.out -t60 --wrap 'srun -c16 /usr/bin/python3 \.\./pipelines/threshold/threshold\.py "
   # an outcome run: its snapshot list quoted inside the job's command
   O="$R/outcome/quarter_v10_default"
   run "${P[@]}" "$O/outcome.csv" OUT_T_END=0.04
