@@ -6,7 +6,10 @@ CXX      ?= g++
 WERROR   := $(if $(CI),-Werror,)
 VERSION  := $(shell git describe --always --dirty --tags 2>/dev/null || echo unknown)
 DEPFLAGS  = -MMD -MP
-CPPFLAGS += -Ilib $(patsubst -I%,-isystem %,$(shell pkg-config --cflags hdf5-serial eigen3 gsl 2>/dev/null)) \
+# lib/ in folders by stage, from the bottom up (lib/*/README.md says what
+# each may include); a file names its includes without the folder.
+LIB_DIRS := core setup analysis io sph tool
+CPPFLAGS += $(LIB_DIRS:%=-Ilib/%) $(patsubst -I%,-isystem %,$(shell pkg-config --cflags hdf5-serial eigen3 gsl 2>/dev/null)) \
             -DDUSTSPH_VERSION='"$(VERSION)"'
 CXXFLAGS ?= -O3
 ARCH     ?= -march=native
@@ -25,7 +28,7 @@ CXXFLAGS += $(NO_GATHER)
 CXXFLAGS += -std=c++17 -fopenmp -Wall -Wextra -Wpedantic -Wshadow $(WERROR)
 LDLIBS   += $(shell pkg-config --libs hdf5-serial gsl 2>/dev/null) -fopenmp
 
-LIB_SRC  := $(wildcard lib/*.cpp)
+LIB_SRC  := $(foreach d,$(LIB_DIRS),$(wildcard lib/$(d)/*.cpp))
 LIB_OBJ  := $(LIB_SRC:lib/%.cpp=$(BUILD)/lib/%.o)
 TOOL_SRC := $(wildcard tools/*.cpp)
 TOOLS    := $(TOOL_SRC:tools/%.cpp=$(BINDIR)/%)
@@ -33,7 +36,7 @@ TEST_SRC := $(wildcard tests/unit/*.cpp)
 TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=$(BUILD)/tests/%.o)
 LIBA     := $(BUILD)/libdustsph.a
 
-.PHONY: all deps test unit bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
+.PHONY: all deps test unit pytest bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
 all: $(TOOLS)
 
 deps:
@@ -55,7 +58,7 @@ $(BUILD)/tools/%.o: tools/%.cpp
 $(BUILD)/version.stamp: FORCE
 	@mkdir -p $(@D)
 	@echo '$(VERSION)' | cmp -s - $@ || echo '$(VERSION)' > $@
-$(BUILD)/lib/tool.o: $(BUILD)/version.stamp
+$(BUILD)/lib/tool/tool.o: $(BUILD)/version.stamp
 .PHONY: FORCE
 FORCE:
 
@@ -73,10 +76,15 @@ $(BUILD)/unit_tests: $(TEST_OBJ) $(LIBA)
 unit: $(BUILD)/unit_tests
 	OMP_NUM_THREADS=2 $(BUILD)/unit_tests
 
+# The tests of the Python package python/dustsph (some run the tools).
+pytest: $(TOOLS)
+	/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+
 bats: $(TOOLS)
 	bats tests/bats
 
-# The README's test command: dependencies, build, unit tests, end-to-end tests.
+# The README's test command: dependencies, build, unit tests, the Python
+# package's tests, end-to-end tests.
 test: deps
 	@$(MAKE) --no-print-directory all $(BUILD)/unit_tests
 	@UNIT_TESTS=$(BUILD)/unit_tests tests/run-all.sh

@@ -1,45 +1,30 @@
-#!/usr/bin/python3
-"""The digest of one run of the paper sweep: what its tables and figures need.
+"""The run digest of a sweep run (docs/file-format.md, "The run digest of a
+sweep"): what the tables and figures of pipelines/paper.mk need from one
+run folder, a few tens of kB committed in place of its particle files.
 
-A run folder of pipelines/paper.mk holds particle files of tens of MB
-(collide input, collide output, fof output); they stay in runs/, out of git.
-Its digest, a few tens of kB, is committed instead, so that the tables and
-figures of a sweep are rebuilt from a fresh checkout
-(tools/paper-tables.py, tools/paper-figures.py).
+write_digest(run_dir, out) makes it; dustsph.read_digest reads it.
 
 The digest is the run's fourpop.h5 (its attributes, /populations,
 /power_law, /parameters and /provenance, unchanged) with, added:
 
-  /fragments   the fof catalogue (mass, n_particles, mean_filling_factor,
-               centre_of_mass, velocity, energies) of the final state
+  /fragments   the fof catalogue of the final state
   /run         collide's /run attributes, the final time and step
-  /census      collide's fragment census against time (empty if the run
-               took none)
+  /census      collide's fragment census against time (empty if none)
   /energy      from collide's step log: time and the kinetic energy in the
-               centre-of-mass frame, E_kin - |P|^2 / (2 M) (J): the
-               approach of the bodies, then the motion inside the merged
-               body and of the fragments against each other (since
-               format_version 2), and collide's energy ledger where its log
-               has one (elastic_energy, work_*, energy_residual,
-               energy_error: docs/collide.md; since format_version 3)
-  /initial     the collide input: phi histogram (counts on phi_edges), and
-               the central lattice plane of the target (the paper's Fig. 2):
-               along (impact axis), across, phi per particle, dx
-  /final       the final state: phi histogram of the particle mass (kg on
-               phi_edges), and the view along the impact direction (the
-               paper's Fig. 3): per pixel the fof fragment of the nearest
-               particle to the viewer (-1: empty), its extent (m) and the
-               fragments' particle counts
-
-usage: run-digest.py RUN_DIR OUT.h5
+               centre-of-mass frame, E_kin - |P|^2 / (2 M) (J), and
+               collide's energy ledger where its log has one
+  /initial     the collide input: phi histogram and the central lattice
+               plane of the target (the paper's Fig. 2)
+  /final       the final state: phi histogram of the particle mass and
+               the view along the impact direction (the paper's Fig. 3)
 """
-import argparse
 import os
 import re
-import sys
 
 import h5py
 import numpy as np
+
+from . import files
 
 FORMAT, FORMAT_VERSION = "dustsph-run-digest", 3
 LEDGER = ("kinetic_energy", "elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
@@ -48,23 +33,17 @@ PHI_EDGES = np.linspace(0.0, 1.0, 2001)  # bins of 5e-4
 VIEW_PIXELS = 320
 
 
-def sattr(x):
-    return x.decode() if isinstance(x, bytes) else x
-
-
-def rho_s_of(f):
-    toml = sattr(f["parameters"].attrs["toml"])
+def rho_s_of(toml, path):
     m = re.search(r"\[material\][^\[]*?^rho_s\s*=\s*([-+0-9.eE]+)", toml, re.M | re.S)
     if not m:
-        raise SystemExit("run-digest: error: no material.rho_s in the /parameters of %s" % f.filename)
+        raise SystemExit("run-digest: error: no material.rho_s in the /parameters of %s" % path)
     return float(m.group(1))
 
 
 def read_particles(path, keys):
-    with h5py.File(path, "r") as f:
-        p = f["particles"]
-        out = {k: p[k][()] for k in keys}
-        out["phi"] = p["density"][()] / rho_s_of(f)
+    p = files.read_particles(path, tuple(keys) + ("density",))
+    out = {k: p[k] for k in keys}
+    out["phi"] = p["density"] / rho_s_of(p.parameters, path)
     return out
 
 
@@ -174,7 +153,7 @@ def energy_group(out, f):
     log of collide's output f: E_kin - |P|^2 / (2 M), the bulk motion taken
     out (it is conserved; Koenig's theorem splits E_kin into the two), so
     what is left is the motion that can still compact, heat or break the
-    bodies. tools/dissipation.py takes the same difference for its E_int."""
+    bodies. dustsph.kinetic_energy_com is the same difference."""
     g = out.create_group("energy")
     log = f["log"]
     total_mass = float(f["particles/mass"][()].sum())
@@ -186,23 +165,21 @@ def energy_group(out, f):
             write(g, k, log[k][()], log[k].attrs["units"])
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("run_dir")
-    ap.add_argument("out")
-    a = ap.parse_args()
-    d = a.run_dir
-    files = {k: os.path.join(d, k + ".h5") for k in ("fourpop", "fof", "collide")}
+def write_digest(run_dir, out_path):
+    """The digest of run folder run_dir (fourpop.h5, fof.h5, collide.h5 and
+    clumps.h5 or grid.h5) written to out_path (atomically)."""
+    d = run_dir
+    paths = {k: os.path.join(d, k + ".h5") for k in ("fourpop", "fof", "collide")}
     inp = os.path.join(d, "clumps.h5")
     if not os.path.exists(inp):
         inp = os.path.join(d, "grid.h5")
-    for path in list(files.values()) + [inp]:
+    for path in list(paths.values()) + [inp]:
         if not os.path.exists(path):
             raise SystemExit("run-digest: error: %s is missing (the run is not complete)" % path)
-    if os.path.abspath(a.out) in {os.path.abspath(x) for x in list(files.values()) + [inp]}:
+    if os.path.abspath(out_path) in {os.path.abspath(x) for x in list(paths.values()) + [inp]}:
         raise SystemExit("run-digest: error: the output would overwrite an input")
-    tmp = a.out + ".part"
-    with h5py.File(files["fourpop"], "r") as src, h5py.File(tmp, "w") as out:
+    tmp = out_path + ".part"
+    with h5py.File(paths["fourpop"], "r") as src, h5py.File(tmp, "w") as out:
         for k, val in src.attrs.items():
             out.attrs[k] = val
         for k in src:
@@ -211,11 +188,7 @@ def main():
         out.attrs["format_version"] = FORMAT_VERSION
         out.attrs["run"] = os.path.basename(os.path.normpath(d))
         e = initial_group(out, inp)
-        final_group(out, files["fof"], e)
-        run_group(out, files["collide"])
-    os.replace(tmp, a.out)
-    print("run-digest: %s -> %s (%.0f kB)" % (d, a.out, os.path.getsize(a.out) / 1e3))
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+        final_group(out, paths["fof"], e)
+        run_group(out, paths["collide"])
+    os.replace(tmp, out_path)
+    return out_path
