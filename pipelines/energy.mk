@@ -17,7 +17,15 @@ EN_DOC    := $(DOCS)/outcome/energy
 # here the energy-consistent formulation (consistent) at the default's 14 m/s
 # and the group scene (group: the viscosity everywhere and miluphcuda's
 # conventions) at noswitch's 19 m/s, homogeneous and phi_sigma 0.05.
-EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19
+# At quarter resolution (a minute a run), each formulation of the threshold
+# screens at one speed between its homogeneous and its clumpy threshold
+# (threshold_candidates.csv): the default and the consistent pair at 16 m/s,
+# the time-dependent viscosity alone (mm) at 15 m/s and with the consistent
+# weights at 18 m/s, times Balsara's factor (mmbalsara) at 14 m/s and with
+# the consistent weights at 15 m/s.
+EN_QUARTER := $(foreach c,default_v16 consistent_v16 mm_v15 mmconsistent_v18 mmbalsara_v14 mmbconsistent_v15,\
+                quarter_s0_$(c) quarter_s0.05_$(c))
+EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19 $(EN_QUARTER)
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
