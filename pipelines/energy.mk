@@ -25,7 +25,11 @@ EN_DOC    := $(DOCS)/outcome/energy
 # the consistent weights at 15 m/s.
 EN_QUARTER := $(foreach c,default_v16 consistent_v16 mm_v15 mmconsistent_v18 mmbalsara_v14 mmbconsistent_v15,\
                 quarter_s0_$(c) quarter_s0.05_$(c))
-EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19 $(EN_QUARTER)
+# At half resolution as well the pair mmbalsara / mmbconsistent at 14 m/s
+# (mmbalsara: 14/15 m/s homogeneous, 13/14 m/s at phi_sigma 0.05).
+EN_HALF_MM := half_s0_mmbalsara_v14 half_s0.05_mmbalsara_v14 half_s0_mmbconsistent_v14 half_s0.05_mmbconsistent_v14
+EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19 $(EN_QUARTER) \
+             $(EN_HALF_MM)
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
