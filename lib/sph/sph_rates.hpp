@@ -373,7 +373,8 @@ inline double balsara_factor(double div, double curl_x, double curl_y, double cu
   return adiv / (adiv + acurl + 1e-4 * c / h);
 }
 
-// A time-dependent viscosity coefficient alpha_a of each particle (Morris &
+// A time-dependent viscosity coefficient alpha_a of each particle, one of the
+// viscosity choices MODEL.md Sects. 4 and 8 leave open (Morris &
 // Monaghan 1997, with the source bounded by alpha as Rosswog et al. 2000 do),
 // as the factor f_a = alpha_a / alpha of the viscosity (beta with it):
 //   df/dt = -(f - f_min) / tau + S (1 - f),  tau = h / (l c),  S = max(-div v, 0),
@@ -749,20 +750,19 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     // div v = tr G, curl v = (G_zy - G_yz, G_xz - G_zx, G_yx - G_xy).
     // With the time-dependent coefficient, the factor of this evaluation
     // advanced over the integrator's step with this evaluation's div v.
-    // With Balsara's factor as well, the coefficient advances of its own
-    // and the factor applied is its product with Balsara's.
+    // The time-dependent coefficient advances over the integrator's step
+    // (from the factor applied, or from its own array when Balsara's factor
+    // multiplies it); Balsara's factor comes from this gradient. Without the
+    // coefficient it is 1 and the product is Balsara's factor exactly.
     if (lagged) {
-      if (sp.time_dependent_balsara) {
-        const double coefficient = time_dependent_factor(s.av_coefficient[a], G0 + G4 + G8, ca, h, sp.av_factor_min,
-                                                         sp.av_decay_length, out.av_step);
-        out.av_coefficient[a] = coefficient;
-        out.av_switch[a] = coefficient * balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
-      } else {
-        out.av_switch[a] = sp.time_dependent_av
-                               ? time_dependent_factor(swa, G0 + G4 + G8, ca, h, sp.av_factor_min,
-                                                       sp.av_decay_length, out.av_step)
-                               : balsara_factor(G0 + G4 + G8, G7 - G5, G2 - G6, G3 - G1, ca, h);
-      }
+      const double div = G0 + G4 + G8;
+      const double coefficient =
+          sp.time_dependent_av ? time_dependent_factor(sp.time_dependent_balsara ? s.av_coefficient[a] : swa, div, ca, h,
+                                                       sp.av_factor_min, sp.av_decay_length, out.av_step)
+                               : 1.0;
+      if (sp.time_dependent_balsara) out.av_coefficient[a] = coefficient;
+      const bool with_balsara = !sp.time_dependent_av || sp.time_dependent_balsara;
+      out.av_switch[a] = with_balsara ? coefficient * balsara_factor(div, G7 - G5, G2 - G6, G3 - G1, ca, h) : coefficient;
     }
     if (Correct && !sp.correct_all) correct_gradient(M0, M1, M2, M3, M4, M5, G);
     out.dvel[0][a] = ax, out.dvel[1][a] = ay, out.dvel[2][a] = az;

@@ -360,21 +360,37 @@ PY
   assert_file_not_exists heun.h5
 }
 
+# The run with the options "$@" on one thread is one.h5: the same bits on two
+# threads; a run stopped after 7 steps (part.h5 and its checkpoint); its
+# resume gives one.h5's bits.
+same_bits_on_two_threads() {
+  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "$@"
+  run h5diff one.h5 two.h5 /particles
+  assert_success
+}
+stop_after_7_steps() {
+  run --separate-stderr collide in.h5 -o part.h5 --quiet "$@" --set run.max_steps=7
+  assert_success
+}
+resume_gives_one_h5() {
+  run collide in.h5 -o part.h5 --quiet "$@" --resume
+  assert_success
+  run h5diff one.h5 part.h5 /particles
+  assert_success
+}
+
 @test "the time-dependent viscosity (morris_monaghan): says so, same bits on 1 and 2 threads, resumes bit for bit, factors in [floor, 1] that the impact raises, leapfrog only" {
   make_input
   MM=(--set sph.av_switch=morris_monaghan)
   run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${MM[@]}"
   assert_success
   assert_output --partial "time-dependent viscosity coefficient (Morris & Monaghan)"
-  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${MM[@]}"
-  run h5diff one.h5 two.h5 /particles
-  assert_success
+  same_bits_on_two_threads "${MM[@]}"
   # Other physics than the default's lagged switch.
   collide in.h5 -o default.h5 --quiet
   run h5diff -q one.h5 default.h5 /particles/velocity
   assert_failure
-  run --separate-stderr collide in.h5 -o part.h5 --quiet "${MM[@]}" --set run.max_steps=7
-  assert_success
+  stop_after_7_steps "${MM[@]}"
   run $PY - <<'PY'
 import h5py
 f = h5py.File("part.checkpoint.h5")
@@ -385,10 +401,7 @@ assert (s >= 0.1 - 1e-12).all() and (s <= 1.0).all(), (s.min(), s.max())
 assert s.max() > 0.101, s.max()
 PY
   assert_success
-  run collide in.h5 -o part.h5 --quiet "${MM[@]}" --resume
-  assert_success
-  run h5diff one.h5 part.h5 /particles
-  assert_success
+  resume_gives_one_h5 "${MM[@]}"
   run collide in.h5 -o heun.h5 --quiet "${MM[@]}" --set integrator.scheme=heun
   assert_failure 1
   assert_output --partial 'sph.av_switch = "morris_monaghan" needs integrator.scheme = "leapfrog"'
@@ -403,14 +416,11 @@ PY
   run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${MB[@]}"
   assert_success
   assert_output --partial "time-dependent viscosity coefficient (Morris & Monaghan) times the lagged Balsara switch"
-  OMP_NUM_THREADS=2 collide in.h5 -o two.h5 --quiet "${MB[@]}"
-  run h5diff one.h5 two.h5 /particles
-  assert_success
+  same_bits_on_two_threads "${MB[@]}"
   collide in.h5 -o mm.h5 --quiet --set sph.av_switch=morris_monaghan
   run h5diff -q one.h5 mm.h5 /particles/velocity
   assert_failure
-  run --separate-stderr collide in.h5 -o part.h5 --quiet "${MB[@]}" --set run.max_steps=7
-  assert_success
+  stop_after_7_steps "${MB[@]}"
   run $PY - <<'PY'
 import h5py
 f = h5py.File("part.checkpoint.h5")
@@ -419,8 +429,5 @@ assert (c >= 0.1 - 1e-12).all() and (c <= 1.0).all() and c.max() > 0.101, (c.min
 assert (s >= 0).all() and (s <= c + 1e-15).all() and (s < c).any(), (s.min(), s.max())
 PY
   assert_success
-  run collide in.h5 -o part.h5 --quiet "${MB[@]}" --resume
-  assert_success
-  run h5diff one.h5 part.h5 /particles
-  assert_success
+  resume_gives_one_h5 "${MB[@]}"
 }
