@@ -29,6 +29,11 @@ res_h2_half    := 39e-3
 res_dx_quarter := 10.4e-3
 res_h_quarter  := 39e-3
 res_h2_quarter := 78e-3
+# Finer than the paper's (issue of the finer run; docs/outcome/threshold.md):
+# dx 2.0 mm, h 7.5 mm, about 640,000 particles.
+res_dx_fine    := 2.0e-3
+res_h_fine     := 7.5e-3
+res_h2_fine    := 15e-3
 res_set_full    := --set lattice.spacing=$(res_dx_full) --set sph.smoothing_length=$(res_h_full)
 res_set_half    := --set lattice.spacing=$(res_dx_half) --set sph.smoothing_length=$(res_h_half)
 res_set_quarter := --set lattice.spacing=$(res_dx_quarter) --set sph.smoothing_length=$(res_h_quarter)

@@ -191,6 +191,24 @@ $(DOCS)/outcome/full_%_fragments.csv: $(OUT_DIR)/full_%/outcome.csv $(ROOT)/pipe
 $(OUT_DIR)/full_%/outcome.csv: OUT_T_END = 0.3
 $(OUT_DIR)/full_%/outcome.csv: OUT_DT = 0.05
 
+# Finer than the paper's (res fine: dx 2.0 mm, h 7.5 mm, 640,000 particles;
+# outcome.mk): the frozen default, homogeneous, at FINE_V, to 0.3 s with
+# snapshots every 0.05 s, resumable (collide writes its checkpoint every ten
+# minutes of wall time and on SIGTERM). About two and a half hours a run on
+# one core; its census and its largest fragments are committed as those of
+# the full-resolution runs, and its row is bracketed the same way.
+FINE_V ?= 10 11
+$(OUT_DIR)/fine_%/outcome.csv: OUT_T_END = 0.3
+$(OUT_DIR)/fine_%/outcome.csv: OUT_DT = 0.05
+$(DOCS)/outcome/fine_%_census.csv: $(OUT_DIR)/fine_%/outcome.csv
+	cp $< $@.part && mv $@.part $@
+$(DOCS)/outcome/fine_%_fragments.csv: $(OUT_DIR)/fine_%/outcome.csv $(ROOT)/pipelines/threshold/fragments-csv.py
+	$(PY) $(ROOT)/pipelines/threshold/fragments-csv.py $(OUT_DIR)/fine_$*/final.fof.h5 $@
+$(TH_DIR)/fine_s0_default/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.py $(ROOT)/pipelines/threshold/threshold.py \
+    $(foreach v,$(FINE_V),$(OUT_DIR)/fine_v$(v)_default/outcome.csv)
+	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res fine --sigma 0 --label default --work $(@D) \
+	  $(foreach v,$(FINE_V),$(v)=$(OUT_DIR)/fine_v$(v)_default)
+
 $(DOCS)/outcome/threshold.csv: $(TH_DEFAULT:%=$(TH_DIR)/%/threshold.csv)
 	@mkdir -p $(@D)
 	{ echo "resolution,phi_sigma,v_stick,v_frag"; for f in $^; do tail -n +2 $$f | cut -d, -f1-4; done; } > $@.part

@@ -31,8 +31,10 @@ RESOLUTIONS = {
     "quarter": (10.4e-3, 39e-3),
     "half": (5.2e-3, 19.5e-3),
     "full": (2.6e-3, 9.75e-3),
+    "fine": (2.0e-3, 7.5e-3),
 }
 RESOLUTION_TEXT = {
+    "fine": "fine (finer than the paper's: dx = 2.0 mm, h = 7.5 mm)",
     "full": "full (the paper's: dx = 2.6 mm, h = 9.75 mm)",
     "half": "half (dx = 5.2 mm, h = 19.5 mm)",
     "quarter": "quarter (dx = 10.4 mm, h = 39 mm)",
