@@ -7,6 +7,7 @@
 # LAUNCH, or as a batch job of its own with SUBMIT (pipelines/Makefile).
 #   make -C pipelines threshold                      (the committed rows)
 #   make -C pipelines ../runs/threshold/quarter_s0_default/threshold.csv
+#   make -C pipelines threshold-report    (the page from the committed tables)
 # A directory is <res>_s<phi_sigma>_<variant>; each resolution has its end
 # time and speed bracket below (the break-up of a merged body shows in the
 # fragment census only once the pieces are more than h apart, which takes
@@ -23,6 +24,9 @@ th_lo_half    := 6
 th_hi_half    := 22
 th_lo_full    := 10
 th_hi_full    := 24
+th_t_end_fine := 0.3
+th_lo_fine    := 10
+th_hi_fine    := 11
 # Variants: the scene overrides of each candidate of docs/outcome.md. The
 # default is the leapfrog with Balsara's switch. The candidates were screened
 # on former defaults and keep them: Heun's scheme with the viscosity
@@ -172,6 +176,18 @@ $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 	$(call as_job,$(@D),$(LAUNCH) $(PY) $(ROOT)/pipelines/threshold/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
 	  --t-end $(th_t_end_$(res)) --lo $(th_lo_$(res)) --hi $(th_hi_$(res)) --work $(@D) --label $(var) $(th_set_$(var)) $(th_args_$*))
 
+# The bodies' masses of a row (threshold.py --bodies-only: its start file,
+# no collision), from which the report takes the kinetic energy of the
+# centre-of-mass motion at each speed; committed for every row in
+# docs/outcome/threshold_bodies.csv, so that the report needs no run folder.
+$(TH_DIR)/%/bodies.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(ROOT)/pipelines/threshold/threshold.py
+	$(eval parts := $(subst _, ,$*))
+	$(eval res := $(word 1,$(parts)))
+	$(eval sig := $(patsubst s%,%,$(word 2,$(parts))))
+	$(eval var := $(word 3,$(parts)))
+	$(PY) $(ROOT)/pipelines/threshold/threshold.py --bodies-only --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
+	  --lo $(th_lo_$(res)) --work $(@D) --label $(var) $(th_set_$(var))
+
 # At full resolution (an hour a run) the row is bracketed by the outcome runs
 # at the paper's two speeds (outcome.mk, snapshots every 0.05 s to 0.3 s)
 # instead of bisected.
@@ -228,6 +244,21 @@ $(DOCS)/outcome/threshold_runs.csv: $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sor
 	mv $@.part $@
 
 TH_ALL = $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sort $(TH_DEFAULT) $(TH_CANDIDATES)))
-$(DOCS)/outcome/threshold.md: $(TH_ALL) $(ROOT)/pipelines/threshold/threshold-report.py threshold_notes.md
-	$(PY) $(ROOT)/pipelines/threshold/threshold-report.py --out $@ --figure $(DOCS)/figures/threshold.png --notes threshold_notes.md \
-	  $(patsubst %/threshold.csv,%,$(TH_ALL))
+# Each row's bodies (its start file's masses and energies), with its name.
+$(DOCS)/outcome/threshold_bodies.csv: $(TH_ALL:%/threshold.csv=%/bodies.csv)
+	@mkdir -p $(@D)
+	{ first=1; for f in $^; do n=$$(basename $$(dirname $$f)); \
+	    if [ $$first = 1 ]; then echo "row,$$(head -1 $$f)"; first=0; fi; \
+	    tail -n +2 $$f | sed "s/^/$$n,/"; done; } > $@.part
+	mv $@.part $@
+# The page is made from the committed tables alone (no run folder needed):
+# `make -C pipelines threshold-report` rebuilds it from them as they are.
+TH_TABLES := $(addprefix $(DOCS)/outcome/,threshold.csv threshold_candidates.csv threshold_runs.csv threshold_bodies.csv)
+th_report = $(PY) $(ROOT)/pipelines/threshold/threshold-report.py --out $(DOCS)/outcome/threshold.md \
+  --figure $(DOCS)/figures/threshold.png --notes threshold_notes.md --default $(word 1,$(TH_TABLES)) \
+  --candidates $(word 2,$(TH_TABLES)) --runs $(word 3,$(TH_TABLES)) --bodies $(word 4,$(TH_TABLES))
+$(DOCS)/outcome/threshold.md: $(TH_TABLES) $(ROOT)/pipelines/threshold/threshold-report.py threshold_notes.md
+	$(th_report)
+.PHONY: threshold-report
+threshold-report:
+	$(th_report)

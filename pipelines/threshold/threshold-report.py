@@ -1,48 +1,60 @@
 #!/usr/bin/python3
 """The threshold report: docs/outcome/threshold.md and its figure.
 
-Reads the bisections of `make threshold` (one directory a resolution,
-phi_sigma and variant, each with threshold.csv and runs.csv), writes a
-Markdown page with the thresholds, every run beside them (m1/m_tot, N_pw,
-N_sr, E_tot and the kinetic energy left over the centre-of-mass motion), a
-figure of m1/m_tot against the impact speed, and the notes file after them.
+Reads the committed tables of `make threshold`, so that the page can be
+rebuilt without the run folders: the default model's rows (threshold.csv),
+every candidate's row (threshold_candidates.csv), every run of every row
+(threshold_runs.csv, its first column the row's folder name
+<res>_s<phi_sigma>_<variant>) and each row's bodies (threshold_bodies.csv:
+the kinetic energy of the centre-of-mass motion and of the whole at a
+reference speed, from the row's start file; exact where a body's particles
+share one velocity, within 1e-3 J with lattice.velocity_noise). Writes a Markdown page with the
+thresholds, every run beside them (m1/m_tot, N_pw, N_sr, E_tot and the
+kinetic energy left over the centre-of-mass motion), a figure of m1/m_tot
+against the impact speed, and the notes file after them.
 
 usage: threshold-report.py --out docs/outcome/threshold.md --figure F.png
-                           --notes pipelines/threshold_notes.md DIR...
+                           --notes pipelines/threshold_notes.md --default threshold.csv
+                           --candidates threshold_candidates.csv --runs threshold_runs.csv
+                           --bodies threshold_bodies.csv
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-import dustsph  # noqa: E402
 from dustsph.paper import THRESHOLD_TEXT as PAPER  # noqa: E402
 from dustsph.plot import pyplot  # noqa: E402
 from dustsph.tables import read_csv  # noqa: E402
 
 plt = pyplot()
+RES_ORDER = ("quarter", "half", "full", "fine")
 
 
-def e_com(grid):
-    """Kinetic energy of the centre-of-mass motion and the whole [J]: what a merged body keeps."""
-    p = dustsph.read_particles(grid, ("mass", "velocity"))
-    return dustsph.bulk_energy(p["mass"], p["velocity"])
+def row_name(th):
+    """The folder name of a threshold row: <res>_s<phi_sigma>_<variant>."""
+    return "%s_s%g_%s" % (th["resolution"], float(th["phi_sigma"]), th.get("label") or "default")
 
 
-def load(d):
-    th = read_csv(os.path.join(d, "threshold.csv"))[0]
-    runs = []
-    for name in os.listdir(d):
-        rf = os.path.join(d, name, "row.csv")
-        if not os.path.exists(rf):
-            continue
-        r = read_csv(rf)[0]
-        ecom, e0 = e_com(os.path.join(d, name, "grid.h5"))
+def load(args):
+    """[(name, threshold row, its runs)] in the order of the runs table (the folder names sorted)."""
+    rows = {row_name(th): th for th in read_csv(args.default)}
+    rows.update({row_name(th): th for th in read_csv(args.candidates)})
+    for name, th in rows.items():
+        th.setdefault("label", name.split("_", 2)[2])
+    bodies = {b["row"]: b for b in read_csv(args.bodies)}
+    runs = {}
+    for r in read_csv(args.runs):
+        b = bodies[r["run"]]
+        scale = (float(r["v0"]) / float(b["v_ref"])) ** 2  # both energies are v^2 times the reference's
+        ecom, e0 = float(b["E_com_ref"]) * scale, float(b["E_0_ref"]) * scale
         r["E_left"] = float(r["E_tot"]) - ecom
         r["E_left_frac"] = r["E_left"] / (e0 - ecom)
-        runs.append(r)
-    runs.sort(key=lambda r: float(r["v0"]))
-    return th, runs
+        runs.setdefault(r["run"], []).append(r)
+    missing = sorted(set(rows) - set(runs))
+    if missing:
+        sys.exit("threshold-report: no runs for the rows " + ", ".join(missing))
+    return [(name, rows[name], sorted(rr, key=lambda r: float(r["v0"]))) for name, rr in runs.items()]
 
 
 def main():
@@ -50,12 +62,15 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--figure", required=True)
     ap.add_argument("--notes")
-    ap.add_argument("dirs", nargs="+")
+    for table in ("default", "candidates", "runs", "bodies"):
+        ap.add_argument("--" + table, required=True)
     args = ap.parse_args()
-    data = [(os.path.basename(d.rstrip("/")), *load(d)) for d in args.dirs]
+    data = load(args)
 
-    fig, axes = plt.subplots(1, 3, figsize=(16, 4.5), sharey=True)
-    for ax, res in zip(axes, ("quarter", "half", "full")):
+    panels = [res for res in RES_ORDER if any(th["resolution"] == res for _, th, _ in data)]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.3 * len(panels), 4.5), sharey=True, squeeze=False)
+    axes = axes[0]
+    for ax, res in zip(axes, panels):
         for name, th, runs in data:
             if th["resolution"] != res:
                 continue
@@ -64,14 +79,14 @@ def main():
         ax.axhspan(0.8, 0.95, color="0.9")
         ax.axvspan(11.5, 12.5, color="tab:red", alpha=0.2, label="paper's threshold")
         ax.set_xlabel("impact speed v0 [m/s]")
-        if res == "full":  # few runs: show the paper's speeds around them
+        if res in ("full", "fine"):  # few runs: show the paper's speeds around them
             lo, hi = ax.get_xlim()
             ax.set_xlim(min(lo, 9.0), max(hi, 14.0))
         ax.set_title("%s resolution" % res)
         ax.legend(fontsize=7)
     axes[0].set_ylabel("m1 / m_tot at the end of the run")
     fig.tight_layout()
-    os.makedirs(os.path.dirname(args.figure), exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(args.figure)), exist_ok=True)
     fig.savefig(args.figure, dpi=90)
 
     out = ["# The fragmentation threshold of the model", "",
@@ -81,7 +96,8 @@ def main():
            "found to stick, v_frag the lowest found to fragment, bisected on a 1 m/s grid "
            "(5 m/s for the half-resolution viscosity row, with a run at 12.5 m/s besides, and for the gradient correction). Runs end at 0.5 s (quarter), "
            "0.2 s (half) and 0.3 s (full, where the row is bracketed by runs at 10 and 12.5 m/s: "
-           "pipelines/threshold/threshold-row.py). " + PAPER + ".", "",
+           "pipelines/threshold/threshold-row.py, and fine, dx = 2.0 mm, h = 7.5 mm, finer than the paper's, "
+           "bracketed the same way by runs at 10 and 11 m/s). " + PAPER + ".", "",
            "![m1/m_tot against the impact speed](%s)" % os.path.relpath(args.figure, os.path.dirname(args.out)), "",
            "## Thresholds", "",
            "| resolution | phi_sigma | variant | v_stick [m/s] | v_frag [m/s] | runs |", "|---|---|---|---|---|---|"]

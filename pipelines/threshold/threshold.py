@@ -13,6 +13,12 @@ in the speed; every run is listed in WORK/runs.csv so that a user can see
 where it is not. The result is one CSV row in WORK/threshold.csv:
   resolution,phi_sigma,v_stick,v_frag,label
 with ">hi" or "<lo" where the bracket does not hold.
+With --bodies-only it runs no collision: it builds the row's start file at
+--lo (mkgrid [+ seedclumps], the same settings) and writes WORK/bodies.csv,
+  m_projectile,m_target,v_ref,E_com_ref,E_0_ref
+the bodies' masses [kg] and, at v_ref = --lo, the kinetic energy of the
+centre-of-mass motion and of the whole [J], from which the threshold report
+takes both at every speed of the row (they scale with v^2).
 
 usage: threshold.py --bin BIN --scene paper.toml --res half --sigma 0.02
                     --work runs/threshold/half_s0.02_default --label default
@@ -20,6 +26,7 @@ usage: threshold.py --bin BIN --scene paper.toml --res half --sigma 0.02
 """
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -37,12 +44,8 @@ def collide_version(path):
     return dustsph.collide_version(dustsph.read_provenance(path))
 
 
-def run(args, v):
-    """One collision at speed v; returns its row (cached in WORK/v<v>/row.csv)."""
-    d = os.path.join(args.work, "v%g" % v)
-    row_file = os.path.join(d, "row.csv")
-    if os.path.exists(row_file):
-        return read_csv(row_file)[0]
+def start_file(args, v, d):
+    """The row's start file at speed v in directory d (mkgrid [+ seedclumps]), made unless it exists."""
     os.makedirs(d, exist_ok=True)
     b = lambda tool: os.path.join(args.bin, tool)
     dx, h = RES[args.res]
@@ -62,6 +65,30 @@ def run(args, v):
             subprocess.run([b("seedclumps"), "--quiet", "--force", grid, "-o", start, "--set",
                             "clumps.sigma=%g" % args.sigma, "--set", "clumps.seed=%d" % args.seed],
                            check=True, stdout=subprocess.DEVNULL)
+    return start
+
+
+def bodies(args):
+    """WORK/bodies.csv: the bodies' masses [kg] and, at speed --lo, the kinetic energy of the
+    centre-of-mass motion and the whole [J] of the row's start file (both scale with v^2)."""
+    d = os.path.join(args.work, "bodies")
+    p = dustsph.read_particles(start_file(args, args.lo, d), ("mass", "velocity", "body"))
+    e_com, e_0 = dustsph.bulk_energy(p["mass"], p["velocity"])
+    write_csv(os.path.join(args.work, "bodies.csv"),
+              [{"m_projectile": "%.9g" % p["mass"][p["body"] == 1].sum(),
+                "m_target": "%.9g" % p["mass"][p["body"] == 0].sum(),
+                "v_ref": "%g" % args.lo, "E_com_ref": "%.9g" % e_com, "E_0_ref": "%.9g" % e_0}])
+    shutil.rmtree(d)
+
+
+def run(args, v):
+    """One collision at speed v; returns its row (cached in WORK/v<v>/row.csv)."""
+    d = os.path.join(args.work, "v%g" % v)
+    row_file = os.path.join(d, "row.csv")
+    if os.path.exists(row_file):
+        return read_csv(row_file)[0]
+    start = start_file(args, v, d)
+    b = lambda tool: os.path.join(args.bin, tool)
     final = os.path.join(d, "final.h5")
     t0 = time.time()
     with open(os.path.join(d, "collide.log"), "a") as log:
@@ -121,7 +148,11 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--label", required=True)
     ap.add_argument("--set", action="append", default=[], help="scene override key=value (repeatable)")
+    ap.add_argument("--bodies-only", action="store_true",
+                    help="no collision: write WORK/bodies.csv, the bodies' masses of the row's start file")
     args = ap.parse_args()
+    if args.bodies_only:
+        return bodies(args)
     # v_stick: the last speed before m1/m_tot < STICK; v_frag: the first with m1/m_tot <= FRAG.
     v_stick, _ = boundary(args, lambda m: m < STICK)
     _, v_frag = boundary(args, lambda m: m <= FRAG)
