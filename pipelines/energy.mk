@@ -28,8 +28,18 @@ EN_QUARTER := $(foreach c,default_v16 consistent_v16 mm_v15 mmconsistent_v18 mmb
 # At half resolution as well the pair mmbalsara / mmbconsistent at 14 m/s
 # (mmbalsara: 14/15 m/s homogeneous, 13/14 m/s at phi_sigma 0.05).
 EN_HALF_MM := half_s0_mmbalsara_v14 half_s0.05_mmbalsara_v14 half_s0_mmbconsistent_v14 half_s0.05_mmbconsistent_v14
+# The residual against the time step: the default's pair at 16 m/s and
+# mmbalsara's at 14 m/s again with the step factors (integrator.courant =
+# integrator.force_factor) halved and quartered, 0.15 and 0.075 against the
+# default's 0.3. What changes with the step is the time integration's share
+# of energy_residual; what stays is the discretisation's.
+th_set_dt0.15      := --set integrator.courant=0.15 --set integrator.force_factor=0.15
+th_set_dt0.075     := --set integrator.courant=0.075 --set integrator.force_factor=0.075
+th_set_mmbdt0.15   := $(th_set_mmbalsara) $(th_set_dt0.15)
+th_set_mmbdt0.075  := $(th_set_mmbalsara) $(th_set_dt0.075)
+EN_DT := $(foreach s,0 0.05,quarter_s$(s)_dt0.15_v16 quarter_s$(s)_dt0.075_v16 quarter_s$(s)_mmbdt0.15_v14 quarter_s$(s)_mmbdt0.075_v14)
 EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19 $(EN_QUARTER) \
-             $(EN_HALF_MM)
+             $(EN_HALF_MM) $(EN_DT)
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
