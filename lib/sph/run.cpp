@@ -251,9 +251,36 @@ RunState Simulation::run() {
 }
 
 namespace {
+// The step log's, the census's and /run's contents as tables of members, one
+// for the writer and the reader, so that the two cannot disagree.
+template <class Row, class T>
+struct Column {
+  const char* name;
+  const char* units;
+  T Row::*member;
+};
+const Column<LogRow, std::int64_t> kLogInts[] = {{"step", "1", &LogRow::step}, {"n_yielded", "1", &LogRow::yielded}};
+const Column<LogRow, double> kLogReals[] = {{"time", "s", &LogRow::time},
+                                            {"dt", "s", &LogRow::dt},
+                                            {"kinetic_energy", "J", &LogRow::kinetic_energy},
+                                            {"density_min", "kg/m^3", &LogRow::density_min},
+                                            {"density_max", "kg/m^3", &LogRow::density_max}};
+const Column<CensusRow, double> kCensusReals[] = {{"time", "s", &CensusRow::time},
+                                                  {"m_largest", "kg", &CensusRow::m_largest}};
+const Column<CensusRow, std::int64_t> kCensusInts[] = {{"n_fragments", "1", &CensusRow::n_fragments},
+                                                       {"n_largest", "1", &CensusRow::n_largest},
+                                                       {"n_second", "1", &CensusRow::n_second},
+                                                       {"n_single", "1", &CensusRow::n_single}};
+// /run's numbers (stop_reason and next_snapshot beside them).
+const Column<RunState, double> kRunReals[] = {
+    {"next_census", "s", &RunState::next_census},       {"settled_since", "s", &RunState::settled_since},
+    {"wall_seconds", "s", &RunState::wall_seconds},     {"seconds_search", "s", &RunState::seconds_search},
+    {"seconds_rates", "s", &RunState::seconds_rates},   {"seconds_update", "s", &RunState::seconds_update},
+    {"interactions", "1", &RunState::interactions}};
+
 // The energy ledger's columns of the step log and their totals in /run
-// (docs/collide.md, "The energy ledger"): one table for the writer and the
-// reader. `total` names the EnergyLedger field (null: a log column only).
+// (docs/collide.md, "The energy ledger"). `total` names the EnergyLedger
+// field (null: a log column only).
 struct LedgerColumn {
   const char* name;
   const char* units;
@@ -273,27 +300,44 @@ const LedgerColumn kLedgerColumns[] = {
     {"energy_residual", "J", &LogRow::energy_residual, nullptr},
     {"energy_error", "1", &LogRow::energy_error, nullptr},
 };
+
+template <class Row, class T, std::size_t N>
+void write_columns(hid_t g, const std::vector<Row>& rows, const Column<Row, T> (&table)[N]) {
+  std::vector<T> column(rows.size());
+  for (const auto& c : table) {
+    for (std::size_t i = 0; i < rows.size(); ++i) column[i] = rows[i].*c.member;
+    h5::write(g, c.name, column, c.units);
+  }
+}
+// Reads the table's datasets of `group` into rows, which must have their length.
+template <class Row, class T, std::size_t N>
+void read_columns(hid_t f, const std::string& group, std::vector<Row>& rows, const Column<Row, T> (&table)[N],
+                  const std::string& path) {
+  std::vector<T> column;
+  for (const auto& c : table) {
+    const std::string name = group + "/" + c.name;
+    h5::read(f, name, column, path);
+    if (column.size() != rows.size()) throw Error(name + " has another length than " + group + "/" + table[0].name, path);
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].*c.member = column[i];
+  }
+}
+// The length of a group's first dataset (the rows it holds).
+std::size_t rows_of(hid_t f, const std::string& name, const std::string& path) {
+  std::vector<double> column;
+  h5::read(f, name, column, path);
+  return column.size();
+}
 }  // namespace
 
 void write_run_state(hid_t file, const RunState& s, const std::string& physics) {
   h5::Handle g = h5::create_group(file, "log");
   const std::size_t n = s.log.size();
-  std::vector<std::int64_t> step(n), yielded(n);
-  std::vector<double> time(n), dt(n), ke(n), mom(3 * n), rmin(n), rmax(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const LogRow& r = s.log[i];
-    step[i] = r.step, yielded[i] = r.yielded, time[i] = r.time, dt[i] = r.dt, ke[i] = r.kinetic_energy;
-    for (int d = 0; d < 3; ++d) mom[3 * i + d] = r.momentum[d];
-    rmin[i] = r.density_min, rmax[i] = r.density_max;
-  }
-  h5::write(g, "step", step, "1");
-  h5::write(g, "time", time, "s");
-  h5::write(g, "dt", dt, "s");
-  h5::write(g, "kinetic_energy", ke, "J");
+  std::vector<double> mom(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) mom[3 * i + d] = s.log[i].momentum[d];
+  write_columns(g, s.log, kLogInts);
+  write_columns(g, s.log, kLogReals);
   h5::write(g, "momentum", mom.data(), {n, 3}, "kg m/s");
-  h5::write(g, "density_min", rmin, "kg/m^3");
-  h5::write(g, "density_max", rmax, "kg/m^3");
-  h5::write(g, "n_yielded", yielded, "1");
   std::vector<double> column(n);
   for (const LedgerColumn& c : kLedgerColumns) {
     for (std::size_t i = 0; i < n; ++i) column[i] = field(s.log[i], c);
@@ -301,32 +345,14 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
   }
 
   h5::Handle c = h5::create_group(file, "census");
-  const std::size_t m = s.census.size();
-  std::vector<double> ct(m), ml(m);
-  std::vector<std::int64_t> nf(m), nl(m), ns(m), n1(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const CensusRow& r = s.census[i];
-    ct[i] = r.time, ml[i] = r.m_largest, nf[i] = r.n_fragments, nl[i] = r.n_largest, ns[i] = r.n_second;
-    n1[i] = r.n_single;
-  }
-  h5::write(c, "time", ct, "s");
-  h5::write(c, "n_fragments", nf, "1");
-  h5::write(c, "n_largest", nl, "1");
-  h5::write(c, "n_second", ns, "1");
-  h5::write(c, "n_single", n1, "1");
-  h5::write(c, "m_largest", ml, "kg");
+  write_columns(c, s.census, kCensusReals);
+  write_columns(c, s.census, kCensusInts);
 
   h5::Handle run = h5::create_group(file, "run");
   h5::set_attr(run, "physics", physics);
   h5::set_attr(run, "stop_reason", s.stop_reason);
   h5::set_attr(run, "next_snapshot", s.next_snapshot);
-  h5::set_attr(run, "next_census", s.next_census);
-  h5::set_attr(run, "settled_since", s.settled_since);
-  h5::set_attr(run, "wall_seconds", s.wall_seconds);
-  h5::set_attr(run, "seconds_search", s.seconds_search);
-  h5::set_attr(run, "seconds_rates", s.seconds_rates);
-  h5::set_attr(run, "seconds_update", s.seconds_update);
-  h5::set_attr(run, "interactions", s.interactions);
+  for (const auto& a : kRunReals) h5::set_attr(run, a.name, s.*a.member);
   for (const LedgerColumn& col : kLedgerColumns)
     if (col.total) h5::set_attr(run, col.name, s.ledger.*col.total);
 }
@@ -334,48 +360,27 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
 RunState read_run_state(const std::string& path) {
   h5::Handle f = h5::open_read(path);
   RunState s;
-  std::vector<std::int64_t> step, yielded;
-  std::vector<double> time, dt, ke, mom, rmin, rmax;
-  h5::read(f, "/log/step", step, path);
-  h5::read(f, "/log/n_yielded", yielded, path);
-  h5::read(f, "/log/time", time, path);
-  h5::read(f, "/log/dt", dt, path);
-  h5::read(f, "/log/kinetic_energy", ke, path);
+  s.log.resize(rows_of(f, "/log/time", path));
+  read_columns(f, "/log", s.log, kLogReals, path);
+  read_columns(f, "/log", s.log, kLogInts, path);
+  std::vector<double> mom;
   h5::read(f, "/log/momentum", mom, path);
-  h5::read(f, "/log/density_min", rmin, path);
-  h5::read(f, "/log/density_max", rmax, path);
-  for (std::size_t i = 0; i < step.size(); ++i) {
-    LogRow r;
-    r.step = step[i], r.yielded = yielded[i], r.time = time[i], r.dt = dt[i], r.kinetic_energy = ke[i];
-    for (int d = 0; d < 3; ++d) r.momentum[d] = mom[3 * i + d];
-    r.density_min = rmin[i], r.density_max = rmax[i];
-    s.log.push_back(r);
-  }
+  if (mom.size() != 3 * s.log.size()) throw Error("/log/momentum has another length than /log/time", path);
+  for (std::size_t i = 0; i < s.log.size(); ++i)
+    for (int d = 0; d < 3; ++d) s.log[i].momentum[d] = mom[3 * i + d];
   std::vector<double> column;
   for (const LedgerColumn& c : kLedgerColumns) {
     h5::read(f, std::string("/log/") + c.name, column, path);
-    if (column.size() != s.log.size()) throw Error(std::string("/log/") + c.name + " has another length than /log/step", path);
+    if (column.size() != s.log.size()) throw Error(std::string("/log/") + c.name + " has another length than /log/time", path);
     for (std::size_t i = 0; i < column.size(); ++i) field(s.log[i], c) = column[i];
   }
-  std::vector<double> ct, ml;
-  std::vector<std::int64_t> nf, nl, ns, n1;
-  h5::read(f, "/census/time", ct, path);
-  h5::read(f, "/census/m_largest", ml, path);
-  h5::read(f, "/census/n_fragments", nf, path);
-  h5::read(f, "/census/n_largest", nl, path);
-  h5::read(f, "/census/n_second", ns, path);
-  h5::read(f, "/census/n_single", n1, path);
-  for (std::size_t i = 0; i < ct.size(); ++i) s.census.push_back({ct[i], nf[i], nl[i], ns[i], n1[i], ml[i]});
+  s.census.resize(rows_of(f, "/census/time", path));
+  read_columns(f, "/census", s.census, kCensusReals, path);
+  read_columns(f, "/census", s.census, kCensusInts, path);
   h5::Handle run = h5::open_group(f, "/run", path);
   s.stop_reason = h5::get_attr_string(run, "stop_reason", path);
   s.next_snapshot = h5::get_attr_int(run, "next_snapshot", path);
-  s.next_census = h5::get_attr_double(run, "next_census", path);
-  s.settled_since = h5::get_attr_double(run, "settled_since", path);
-  s.wall_seconds = h5::get_attr_double(run, "wall_seconds", path);
-  s.seconds_search = h5::get_attr_double(run, "seconds_search", path);
-  s.seconds_rates = h5::get_attr_double(run, "seconds_rates", path);
-  s.seconds_update = h5::get_attr_double(run, "seconds_update", path);
-  s.interactions = h5::get_attr_double(run, "interactions", path);
+  for (const auto& a : kRunReals) s.*a.member = h5::get_attr_double(run, a.name, path);
   for (const LedgerColumn& c : kLedgerColumns)
     if (c.total) s.ledger.*c.total = h5::get_attr_double(run, c.name, path);
   return s;
