@@ -130,6 +130,9 @@ $(foreach r,half_s0_noswitch half_s0.02_noswitch half_s0.05_noswitch half_s0_heu
 # the group scene between 14 and 26 m/s (noswitch: 16/17 to 21/22).
 $(foreach s,0 0.02 0.05,$(foreach v,ownweight gated yieldmodulus gradall consistent,\
   $(eval th_args_half_s$(s)_$(v) := --lo 10 --hi 18)))
+# The gradient correction's homogeneous row came out at 10/13 m/s, so its
+# clumpy rows are bracketed lower, between 8 and 16 m/s.
+$(foreach s,0.02 0.05,$(eval th_args_half_s$(s)_gradall := --lo 8 --hi 16))
 $(foreach s,0 0.02 0.05,$(foreach v,nsownweight nsgated nsyieldmodulus nsgradall group,\
   $(eval th_args_half_s$(s)_$(v) := --lo 14 --hi 26)))
 # The time-dependent viscosity at half resolution between 8 and 20 m/s (at
