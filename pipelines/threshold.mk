@@ -154,7 +154,9 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                  quarter_s0_mm quarter_s0.05_mm quarter_s0_mmconsistent quarter_s0.05_mmconsistent half_s0_mm half_s0.05_mm \
                  quarter_s0_mmbalsara quarter_s0.05_mmbalsara quarter_s0_mmbconsistent quarter_s0.05_mmbconsistent \
                  half_s0_ownweight half_s0.05_ownweight half_s0_mmbalsara half_s0_yieldmodulus half_s0.05_mmbalsara \
-                 half_s0.05_yieldmodulus half_s0_group half_s0.02_ownweight half_s0_gradall half_s0.05_gradall fine_s0_default half_s0_nsgated half_s0_nsyieldmodulus half_s0.05_nsgated half_s0.05_nsyieldmodulus half_s0.02_nsgated half_s0_nsownweight
+                 half_s0.05_yieldmodulus half_s0_group half_s0.02_ownweight half_s0_gradall half_s0.05_gradall \
+                 fine_s0_default half_s0_nsgated half_s0_nsyieldmodulus half_s0.05_nsgated half_s0.05_nsyieldmodulus \
+                 half_s0.02_nsgated half_s0_nsownweight
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
@@ -171,11 +173,12 @@ threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.cs
            $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(foreach s,$(TH_FULL_VARIANTS),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
            $(DOCS)/outcome/full_v$(v)_$(s)_fragments.csv))
 
+# th_row_words(name): res, sig and var of a row's folder name
+# <res>_s<phi_sigma>_<variant>, set for the recipe that calls it.
+th_row_words = $(eval parts := $(subst _, ,$(1)))$(eval res := $(word 1,$(parts)))$(eval \
+  sig := $(patsubst s%,%,$(word 2,$(parts))))$(eval var := $(word 3,$(parts)))
 $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/pipelines/threshold/threshold.py
-	$(eval parts := $(subst _, ,$*))
-	$(eval res := $(word 1,$(parts)))
-	$(eval sig := $(patsubst s%,%,$(word 2,$(parts))))
-	$(eval var := $(word 3,$(parts)))
+	$(call th_row_words,$*)
 	$(call as_job,$(@D),$(LAUNCH) $(PY) $(ROOT)/pipelines/threshold/threshold.py --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
 	  --t-end $(th_t_end_$(res)) --lo $(th_lo_$(res)) --hi $(th_hi_$(res)) --work $(@D) --label $(var) $(th_set_$(var)) $(th_args_$*))
 
@@ -184,49 +187,39 @@ $(TH_DIR)/%/threshold.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 # centre-of-mass motion at each speed; committed for every row in
 # docs/outcome/threshold_bodies.csv, so that the report needs no run folder.
 $(TH_DIR)/%/bodies.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(ROOT)/pipelines/threshold/threshold.py
-	$(eval parts := $(subst _, ,$*))
-	$(eval res := $(word 1,$(parts)))
-	$(eval sig := $(patsubst s%,%,$(word 2,$(parts))))
-	$(eval var := $(word 3,$(parts)))
+	$(call th_row_words,$*)
 	$(PY) $(ROOT)/pipelines/threshold/threshold.py --bodies-only --bin $(BIN) --scene scenes/paper.toml --res $(res) --sigma $(sig) \
 	  --lo $(th_lo_$(res)) --work $(@D) --label $(var) $(th_set_$(var))
 
-# At full resolution (an hour a run) the row is bracketed by the outcome runs
-# at the paper's two speeds (outcome.mk, snapshots every 0.05 s to 0.3 s)
-# instead of bisected.
-TH_FULL_OUT = $(foreach v,$(TH_FULL_V),$(OUT_DIR)/full_v$(v)_$(1)/outcome.csv)
-define TH_FULL_ROW
-$(TH_DIR)/full_s0_$(1)/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.py $(ROOT)/pipelines/threshold/threshold.py $(call TH_FULL_OUT,$(1))
-	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res full --sigma 0 --label $(1) --work $$(@D) \
-	  $(foreach v,$(TH_FULL_V),$(v)=$(OUT_DIR)/full_v$(v)_$(1))
-endef
-$(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_FULL_ROW,$(s))))
-# What is committed of each full-resolution run: its census at every
-# snapshot and the catalogue of its largest fragments at the end.
-$(DOCS)/outcome/full_%_census.csv: $(OUT_DIR)/full_%/outcome.csv
-	cp $< $@.part && mv $@.part $@
-$(DOCS)/outcome/full_%_fragments.csv: $(OUT_DIR)/full_%/outcome.csv $(ROOT)/pipelines/threshold/fragments-csv.py
-	$(PY) $(ROOT)/pipelines/threshold/fragments-csv.py $(OUT_DIR)/full_$*/final.fof.h5 $@
-$(OUT_DIR)/full_%/outcome.csv: OUT_T_END = 0.3
-$(OUT_DIR)/full_%/outcome.csv: OUT_DT = 0.05
-
-# Finer than the paper's (res fine: dx 2.0 mm, h 7.5 mm, 640,000 particles;
-# outcome.mk): the frozen default, homogeneous, at FINE_V, to 0.3 s with
-# snapshots every 0.05 s, resumable (collide writes its checkpoint every ten
-# minutes of wall time and on SIGTERM). About two and a half hours a run on
-# one core; its census and its largest fragments are committed as those of
-# the full-resolution runs, and its row is bracketed the same way.
+# At full resolution (half an hour a run) the row is bracketed by the
+# outcome runs at the paper's two speeds (outcome.mk, snapshots every 0.05 s
+# to 0.3 s) instead of bisected; finer than the paper's (res fine: dx 2.0 mm,
+# h 7.5 mm, 636,386 particles; outcome.mk) the same, with the frozen default
+# at FINE_V. A fine run took 7,976 s at 10 m/s (one thread beside other
+# runs, the last 16 minutes two; docs/outcome/threshold.md); it is resumable (collide writes
+# its checkpoint every ten minutes of wall time and on SIGTERM).
 FINE_V ?= 10 11
-$(OUT_DIR)/fine_%/outcome.csv: OUT_T_END = 0.3
-$(OUT_DIR)/fine_%/outcome.csv: OUT_DT = 0.05
-$(DOCS)/outcome/fine_%_census.csv: $(OUT_DIR)/fine_%/outcome.csv
-	cp $< $@.part && mv $@.part $@
-$(DOCS)/outcome/fine_%_fragments.csv: $(OUT_DIR)/fine_%/outcome.csv $(ROOT)/pipelines/threshold/fragments-csv.py
-	$(PY) $(ROOT)/pipelines/threshold/fragments-csv.py $(OUT_DIR)/fine_$*/final.fof.h5 $@
-$(TH_DIR)/fine_s0_default/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.py $(ROOT)/pipelines/threshold/threshold.py \
-    $(foreach v,$(FINE_V),$(OUT_DIR)/fine_v$(v)_default/outcome.csv)
-	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res fine --sigma 0 --label default --work $(@D) \
-	  $(foreach v,$(FINE_V),$(v)=$(OUT_DIR)/fine_v$(v)_default)
+# TH_BRACKET_ROW(res, variant, speeds): the row from the outcome runs.
+define TH_BRACKET_ROW
+$(TH_DIR)/$(1)_s0_$(2)/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.py $(ROOT)/pipelines/threshold/threshold.py \
+    $(foreach v,$(3),$(OUT_DIR)/$(1)_v$(v)_$(2)/outcome.csv)
+	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res $(1) --sigma 0 --label $(2) --work $$(@D) \
+	  $(foreach v,$(3),$(v)=$(OUT_DIR)/$(1)_v$(v)_$(2))
+endef
+$(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_BRACKET_ROW,full,$(s),$(TH_FULL_V))))
+$(eval $(call TH_BRACKET_ROW,fine,default,$(FINE_V)))
+# TH_COMMITTED_RUNS(res): what is committed of each such run, its census at
+# every snapshot and the catalogue of its largest fragments at the end; and
+# its end time and snapshots.
+define TH_COMMITTED_RUNS
+$(DOCS)/outcome/$(1)_%_census.csv: $(OUT_DIR)/$(1)_%/outcome.csv
+	cp $$< $$@.part && mv $$@.part $$@
+$(DOCS)/outcome/$(1)_%_fragments.csv: $(OUT_DIR)/$(1)_%/outcome.csv $(ROOT)/pipelines/threshold/fragments-csv.py
+	$(PY) $(ROOT)/pipelines/threshold/fragments-csv.py $(OUT_DIR)/$(1)_$$*/final.fof.h5 $$@
+$(OUT_DIR)/$(1)_%/outcome.csv: OUT_T_END = 0.3
+$(OUT_DIR)/$(1)_%/outcome.csv: OUT_DT = 0.05
+endef
+$(foreach r,full fine,$(eval $(call TH_COMMITTED_RUNS,$(r))))
 
 $(DOCS)/outcome/threshold.csv: $(TH_DEFAULT:%=$(TH_DIR)/%/threshold.csv)
 	@mkdir -p $(@D)
@@ -238,21 +231,22 @@ $(DOCS)/outcome/threshold_candidates.csv: $(TH_CANDIDATES:%=$(TH_DIR)/%/threshol
 	{ echo "resolution,phi_sigma,v_stick,v_frag,label"; for f in $^; do tail -n +2 $$f; done; } > $@.part
 	mv $@.part $@
 
+# th_named_rows(column, files): the CSV files of rows' folders as one table,
+# each line after the first file's header preceded by its folder's name.
+th_named_rows = { first=1; for f in $(2); do n=$$(basename $$(dirname $$f)); \
+    if [ $$first = 1 ]; then echo "$(1),$$(head -1 $$f)"; first=0; fi; \
+    tail -n +2 $$f | sed "s/^/$$n,/"; done; }
 # Every run of every bisection: resolution, phi_sigma, variant, speed, outcome.
 $(DOCS)/outcome/threshold_runs.csv: $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sort $(TH_DEFAULT) $(TH_CANDIDATES)))
 	@mkdir -p $(@D)
-	{ first=1; for f in $^; do d=$$(dirname $$f); n=$$(basename $$d); \
-	    if [ $$first = 1 ]; then echo "run,$$(head -1 $$d/runs.csv)"; first=0; fi; \
-	    tail -n +2 $$d/runs.csv | sed "s/^/$$n,/"; done; } > $@.part
+	$(call th_named_rows,run,$(^:%/threshold.csv=%/runs.csv)) > $@.part
 	mv $@.part $@
 
 TH_ALL = $(patsubst %,$(TH_DIR)/%/threshold.csv,$(sort $(TH_DEFAULT) $(TH_CANDIDATES)))
 # Each row's bodies (its start file's masses and energies), with its name.
 $(DOCS)/outcome/threshold_bodies.csv: $(TH_ALL:%/threshold.csv=%/bodies.csv)
 	@mkdir -p $(@D)
-	{ first=1; for f in $^; do n=$$(basename $$(dirname $$f)); \
-	    if [ $$first = 1 ]; then echo "row,$$(head -1 $$f)"; first=0; fi; \
-	    tail -n +2 $$f | sed "s/^/$$n,/"; done; } > $@.part
+	$(call th_named_rows,row,$^) > $@.part
 	mv $@.part $@
 # The page is made from the committed tables alone (no run folder needed):
 # `make -C pipelines threshold-report` rebuilds it from them as they are.

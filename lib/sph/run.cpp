@@ -321,11 +321,11 @@ void read_columns(hid_t f, const std::string& group, std::vector<Row>& rows, con
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i].*c.member = column[i];
   }
 }
-// The length of a group's first dataset (the rows it holds).
-std::size_t rows_of(hid_t f, const std::string& name, const std::string& path) {
-  std::vector<double> column;
-  h5::read(f, name, column, path);
-  return column.size();
+// The rows a group holds: the length of its dataset `name` (0 where it is
+// missing; read_columns then reports the missing dataset).
+std::size_t rows_of(hid_t f, const std::string& name) {
+  const std::vector<hsize_t> dims = h5::shape(f, name);
+  return dims.empty() ? 0 : dims[0];
 }
 }  // namespace
 
@@ -360,7 +360,7 @@ void write_run_state(hid_t file, const RunState& s, const std::string& physics) 
 RunState read_run_state(const std::string& path) {
   h5::Handle f = h5::open_read(path);
   RunState s;
-  s.log.resize(rows_of(f, "/log/time", path));
+  s.log.resize(rows_of(f, "/log/time"));
   read_columns(f, "/log", s.log, kLogReals, path);
   read_columns(f, "/log", s.log, kLogInts, path);
   std::vector<double> mom;
@@ -374,7 +374,7 @@ RunState read_run_state(const std::string& path) {
     if (column.size() != s.log.size()) throw Error(std::string("/log/") + c.name + " has another length than /log/time", path);
     for (std::size_t i = 0; i < column.size(); ++i) field(s.log[i], c) = column[i];
   }
-  s.census.resize(rows_of(f, "/census/time", path));
+  s.census.resize(rows_of(f, "/census/time"));
   read_columns(f, "/census", s.census, kCensusReals, path);
   read_columns(f, "/census", s.census, kCensusInts, path);
   h5::Handle run = h5::open_group(f, "/run", path);

@@ -8,10 +8,11 @@ every candidate's row (threshold_candidates.csv), every run of every row
 <res>_s<phi_sigma>_<variant>) and each row's bodies (threshold_bodies.csv:
 the kinetic energy of the centre-of-mass motion and of the whole at a
 reference speed, from the row's start file; exact where a body's particles
-share one velocity, within 1e-3 J with lattice.velocity_noise). Writes a Markdown page with the
-thresholds, every run beside them (m1/m_tot, N_pw, N_sr, E_tot and the
-kinetic energy left over the centre-of-mass motion), a figure of m1/m_tot
-against the impact speed, and the notes file after them.
+share one velocity, within 1e-3 J with lattice.velocity_noise). Writes a
+Markdown page with the thresholds, every run beside them (m1/m_tot, N_pw,
+N_sr, E_tot and the kinetic energy left over the centre-of-mass motion), a
+figure of m1/m_tot against the impact speed, and the notes file after them.
+A row without runs, or a run without its row or its bodies, is an error.
 
 usage: threshold-report.py --out docs/outcome/threshold.md --figure F.png
                            --notes pipelines/threshold_notes.md --default threshold.csv
@@ -33,18 +34,20 @@ RES_ORDER = ("quarter", "half", "full", "fine")
 
 def row_name(th):
     """The folder name of a threshold row: <res>_s<phi_sigma>_<variant>."""
-    return "%s_s%g_%s" % (th["resolution"], float(th["phi_sigma"]), th.get("label") or "default")
+    return "%s_s%g_%s" % (th["resolution"], float(th["phi_sigma"]), th["label"])
 
 
 def load(args):
     """[(name, threshold row, its runs)] in the order of the runs table (the folder names sorted)."""
-    rows = {row_name(th): th for th in read_csv(args.default)}
+    # threshold.csv holds the default model's rows, without a label column.
+    rows = {row_name(th): th for th in ({**t, "label": "default"} for t in read_csv(args.default))}
     rows.update({row_name(th): th for th in read_csv(args.candidates)})
-    for name, th in rows.items():
-        th.setdefault("label", name.split("_", 2)[2])
     bodies = {b["row"]: b for b in read_csv(args.bodies)}
     runs = {}
     for r in read_csv(args.runs):
+        for table, names in (("threshold row", rows), ("bodies", bodies)):
+            if r["run"] not in names:
+                sys.exit("threshold-report: the run %s at %s m/s has no %s" % (r["run"], r["v0"], table))
         b = bodies[r["run"]]
         scale = (float(r["v0"]) / float(b["v_ref"])) ** 2  # both energies are v^2 times the reference's
         ecom, e0 = float(b["E_com_ref"]) * scale, float(b["E_0_ref"]) * scale

@@ -92,4 +92,12 @@ PY
   assert_failure
   assert_output --partial "no runs for the rows half_s0.02_ownweight"
   assert_file_not_exists page2.md
+  # So is a run without its bodies.
+  head -n -1 candidates.csv > c3.csv
+  head -n -1 bodies.csv > b3.csv
+  run $PY "$ROOT/pipelines/threshold/threshold-report.py" --out page3.md --figure fig3.png \
+    --default default.csv --candidates c3.csv --runs runs.csv --bodies b3.csv
+  assert_failure
+  assert_output --partial "the run half_s0_default at 12 m/s has no bodies"
+  assert_file_not_exists page3.md
 }
