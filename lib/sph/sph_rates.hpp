@@ -48,6 +48,7 @@
 #include "cell_grid.hpp"
 #include "kernel.hpp"
 #include "neighbour_records.hpp"
+#include "neighbour_selection.hpp"
 #include "pair_sums_avx512.hpp"
 #include "particles.hpp"
 
@@ -155,120 +156,6 @@ struct StageScratch {
   std::vector<double> av_coefficient;  // the time-dependent coefficient (with Balsara's factor only)
   std::array<std::vector<double>, 6> C;  // correction matrix C_a = M_a^-1, symmetric (correct_all only)
   NeighbourRecords records;       // the vector pair loop's view of each particle
-};
-
-// The neighbours of one particle: their indices, in candidate order (one
-// buffer per thread), with room for the vector selection's overhang. The
-// indices are 64-bit, as wide as the doubles they fetch: the pair loop's
-// eight lanes then take one 512-bit register a value (with 32-bit indices
-// GCC splits each value over two 256-bit registers and spills its sums;
-// docs/performance.md).
-struct NeighbourList {
-  std::vector<std::int64_t> index;
-  void reserve(std::size_t n) {
-    if (index.size() < n + 8) index.resize(n + 8);
-  }
-};
-
-// The candidates of one cell: the particles of the (2 reach + 1)^3 block of
-// cells around it, in a fixed order (so that the sums are the same bits for
-// any number of threads). When the particle arrays are in cell order they are
-// runs of consecutive indices, read in place; otherwise their indices and
-// positions are copied here.
-struct CandidateBuffer {
-  std::vector<std::uint32_t> run_begin, run_end;  // sorted arrays: the runs
-  std::vector<std::uint32_t> index;               // otherwise: the candidates
-  std::vector<double> x, y, z;
-  std::size_t size = 0;  // number of candidates
-  bool in_place = false;
-  CellGrid::BlockCursor cursor;  // the block of the previous cell
-
-  void load(const CellGrid& grid, std::size_t c, int reach, const std::vector<double>& px,
-            const std::vector<double>& py, const std::vector<double>& pz) {
-    in_place = grid.sorted();
-    size = 0;
-    run_begin.clear(), run_end.clear();
-    const auto& order = grid.order();
-    grid.for_each_block_run(c, reach, cursor, [&](std::uint32_t b0, std::uint32_t b1) {
-      size += b1 - b0;
-      if (in_place) {
-        run_begin.push_back(b0), run_end.push_back(b1);
-        return;
-      }
-      if (x.size() < size) index.resize(2 * size), x.resize(2 * size), y.resize(2 * size), z.resize(2 * size);
-      for (std::uint32_t k = b0, q = std::uint32_t(size - (b1 - b0)); k < b1; ++k, ++q) {
-        const std::uint32_t b = order[k];
-        index[q] = b, x[q] = px[b], y[q] = py[b], z[q] = pz[b];
-      }
-    });
-  }
-
-  // Writes the candidates closer than sqrt(h2) to (xa, ya, za) to `out`, in
-  // candidate order (a particle there is among them: r = 0); returns their
-  // number. `out` has room for size + 8 entries (the vector selection's
-  // overhang).
-  std::size_t select(double xa, double ya, double za, double h2, const std::vector<double>& px,
-                     const std::vector<double>& py, const std::vector<double>& pz, std::int64_t* out) const {
-    std::size_t m = 0;
-    if (in_place) {
-      for (std::size_t r = 0; r < run_begin.size(); ++r)
-        m = select_run(xa, ya, za, h2, px.data(), py.data(), pz.data(), nullptr, run_begin[r], run_end[r], out, m);
-    } else {
-      m = select_run(xa, ya, za, h2, x.data(), y.data(), z.data(), index.data(), 0, std::uint32_t(size), out, m);
-    }
-    return m;
-  }
-
- private:
-  // The candidates k in [k0, k1) of the arrays (cx, cy, cz), with particle
-  // index idx[k] (or k itself when idx is null), appended to out[m...].
-  static std::size_t select_run(double xa, double ya, double za, double h2, const double* cx, const double* cy,
-                                const double* cz, const std::uint32_t* idx, std::uint32_t k0, std::uint32_t k1,
-                                std::int64_t* out, std::size_t m) {
-    std::uint32_t k = k0;
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    // Eight candidates a lane-set: the distance test as a mask, the selected
-    // (64-bit) indices compressed in a register (a compress straight to
-    // memory is slow on some processors) and stored unmasked; the last,
-    // partial lane-set masked. (The widening of the copied indices is
-    // masked even where every lane is live only because GCC 12 warns,
-    // wrongly, that the unmasked form reads an uninitialised register.)
-    const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
-    const __m512d vh2 = _mm512_set1_pd(h2);
-    const __m512i eight = _mm512_set1_epi64(8);
-    __m512i id = _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(k0)), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7));
-    for (; k + 8 <= k1; k += 8, id = _mm512_add_epi64(id, eight)) {
-      const __m512d dx = _mm512_sub_pd(vxa, _mm512_loadu_pd(cx + k));
-      const __m512d dy = _mm512_sub_pd(vya, _mm512_loadu_pd(cy + k));
-      const __m512d dz = _mm512_sub_pd(vza, _mm512_loadu_pd(cz + k));
-      const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-      const __m512i ids =
-          idx ? _mm512_maskz_cvtepu32_epi64(0xff, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + k))) : id;
-      const __mmask8 keep = _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ);
-      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, ids));
-      m += std::size_t(__builtin_popcount(keep));
-    }
-    if (k < k1) {
-      const __mmask8 live = __mmask8((1u << (k1 - k)) - 1);
-      const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(live, cx + k));
-      const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(live, cy + k));
-      const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(live, cz + k));
-      const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-      const __m512i ids = idx ? _mm512_maskz_cvtepu32_epi64(live, _mm256_maskz_loadu_epi32(live, idx + k)) : id;
-      const __mmask8 keep = live & _mm512_cmp_pd_mask(r2, vh2, _CMP_LT_OQ);
-      _mm512_storeu_si512(out + m, _mm512_maskz_compress_epi64(keep, ids));
-      m += std::size_t(__builtin_popcount(keep));
-    }
-#else
-    for (; k < k1; ++k) {
-      const double dx = xa - cx[k], dy = ya - cy[k], dz = za - cz[k];
-      const double r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-      out[m] = std::int64_t(idx ? idx[k] : k);
-      m += r2 < h2;
-    }
-#endif
-    return m;
-  }
 };
 
 // Calls f(a, nb, m) for every particle a with the indices nb[0 .. m) of the

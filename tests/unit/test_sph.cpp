@@ -377,10 +377,11 @@ TEST(SphRates, TimeDependentFactorsStartAtTheFloorAndAdvanceOverTheStep) {
 }
 
 TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
-  // The branch-free (and, with AVX-512, vector) selection keeps exactly the
-  // candidates with r^2 < h^2, a itself among them, in candidate order, for runs whose
-  // lengths are and are not multiples of the vector width; with the arrays
-  // in cell order (candidates read in place) and not (copied).
+  // The selection (with AVX-512 in single precision, the band around h^2 in
+  // double) keeps exactly the candidates with r^2 < h^2 in double
+  // precision, a itself among them, in candidate order, for blocks whose
+  // sizes are and are not multiples of the vector width; with the arrays in
+  // cell order and not.
   Rng rng(11);
   Particles p = lattice_block(9);
   for (std::size_t a = 0; a < p.size(); ++a)
@@ -419,6 +420,48 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
     }
     EXPECT_GT(total, 100 * p.size());  // about 230 neighbours inside
   }
+}
+
+TEST(SphRates, NeighbourSelectionDecidesTheBandInDoublePrecision) {
+  // Candidates at r = h (1 + d) for d from -1e-6 to 1e-6, around a particle
+  // far from the origin (so that the positions' own rounding is coarse):
+  // kept exactly when r^2 < h^2 in double precision, whatever single
+  // precision makes of them.
+  Particles p;
+  const double x0 = 1234.5678, y0 = -0.3, z0 = 17.25;
+  std::vector<double> want_r2;
+  p.resize(1);
+  p.pos[0][0] = x0, p.pos[1][0] = y0, p.pos[2][0] = z0;
+  Rng rng(5);
+  for (int i = 0; i < 400; ++i) {
+    const double d = 1e-6 * (2 * rng.uniform() - 1) * (i % 4 == 0 ? 1e-6 : 1.0);
+    const double th = M_PI * rng.uniform(), ph = 2 * M_PI * rng.uniform(), r = kH * (1 + d);
+    const std::size_t b = p.size();
+    p.resize(b + 1);
+    p.pos[0][b] = x0 + r * std::sin(th) * std::cos(ph);
+    p.pos[1][b] = y0 + r * std::sin(th) * std::sin(ph);
+    p.pos[2][b] = z0 + r * std::cos(th);
+  }
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  const std::int64_t c = grid.cell_of(x0, y0, z0);
+  ASSERT_GE(c, 0);
+  CandidateBuffer cb;
+  NeighbourList nb;
+  cb.load(grid, std::size_t(c), 2, p.pos[0], p.pos[1], p.pos[2]);
+  nb.reserve(cb.size);
+  std::vector<std::uint32_t> cand, want;
+  grid.for_each_neighbour_cell(std::size_t(c), 2, [&](std::uint32_t b0, std::uint32_t b1) {
+    for (std::uint32_t t = b0; t < b1; ++t) cand.push_back(grid.order()[t]);
+  });
+  for (std::uint32_t b : cand) {
+    const double dx = x0 - p.pos[0][b], dy = y0 - p.pos[1][b], dz = z0 - p.pos[2][b];
+    if (std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
+  }
+  const std::size_t m = cb.select(x0, y0, z0, kH * kH, p.pos[0], p.pos[1], p.pos[2], nb.index.data());
+  EXPECT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
+  EXPECT_GT(want.size(), 150u);        // about half of the 400 inside, and the particle itself
+  EXPECT_LT(want.size(), 250u);
 }
 
 TEST(SphRates, SameBitsInAnyParticleOrder) {
