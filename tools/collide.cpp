@@ -227,10 +227,9 @@ int main(int argc, char** argv) {
     const std::vector<Provenance> history = pf.provenance;
 
     StateWriter writer = [&](const std::string& path, const ParticleFile& f, const RunState& s) {
-      ParticleFile out = f;
-      out.provenance = history;
-      out.provenance.push_back(t.provenance());
-      write_particle_file(path, out, [&](hid_t file) {
+      std::vector<Provenance> provenance = history;
+      provenance.push_back(t.provenance());
+      write_particle_file(path, f, provenance, [&](hid_t file) {
         write_run_state(file, s, physics);
         // A checkpoint also carries the leapfrog's rates (integrator.hpp).
         if (path == ckpt && !integrator.carried().empty()) {

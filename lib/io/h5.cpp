@@ -1,5 +1,7 @@
 #include "h5.hpp"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -135,6 +137,27 @@ void write(hid_t loc, const std::string& name, const T* data, const std::vector<
   for (auto k : dims) n *= k;
   if (n > 0 && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     throw Error("cannot write dataset " + name);
+  set_attr(d, "units", units);
+}
+
+void write_columns(hid_t loc, const std::string& name, const double* const* columns, std::size_t k, std::size_t n,
+                   const std::string& units) {
+  const hsize_t dims[2] = {hsize_t(n), hsize_t(k)};
+  Handle space(H5Screate_simple(2, dims, nullptr));
+  Handle d(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!d.valid()) throw Error("cannot create dataset " + name);
+  constexpr std::size_t kRows = 8192;  // rows a block: 384 kB for six columns
+  std::vector<double> block(std::min(n, kRows) * k);
+  for (std::size_t i0 = 0; i0 < n; i0 += kRows) {
+    const std::size_t m = std::min(kRows, n - i0);
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t c = 0; c < k; ++c) block[i * k + c] = columns[c][i0 + i];
+    const hsize_t start[2] = {hsize_t(i0), 0}, count[2] = {hsize_t(m), hsize_t(k)};
+    Handle mem(H5Screate_simple(2, count, nullptr));
+    if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, block.data()) < 0)
+      throw Error("cannot write dataset " + name);
+  }
   set_attr(d, "units", units);
 }
 

@@ -47,6 +47,10 @@ template <class T>
 void write(hid_t loc, const std::string& name, const std::vector<T>& data, const std::string& units) {
   write(loc, name, data.data(), {hsize_t(data.size())}, units);
 }
+// Writes k arrays of n doubles as one n x k dataset (row i holds element i
+// of each), through a buffer of a few thousand rows instead of a joined copy.
+void write_columns(hid_t loc, const std::string& name, const double* const* columns, std::size_t k, std::size_t n,
+                   const std::string& units);
 // Reads a whole dataset into `out`, checking its element count.
 template <class T>
 void read(hid_t loc, const std::string& name, std::vector<T>& out, const std::string& file);

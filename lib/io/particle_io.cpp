@@ -66,12 +66,13 @@ void split(const std::vector<double>& flat, std::array<std::vector<double>, K>& 
   }
 }
 
+// Writes k component arrays as one N x k dataset.
 template <std::size_t K>
-std::vector<double> join(const std::array<std::vector<double>, K>& in, std::size_t n) {
-  std::vector<double> flat(n * K);
-  for (std::size_t c = 0; c < K; ++c)
-    for (std::size_t i = 0; i < n; ++i) flat[i * K + c] = in[c][i];
-  return flat;
+void write_components(hid_t g, const std::string& name, const std::array<std::vector<double>, K>& in,
+                      const std::string& units) {
+  const double* columns[K];
+  for (std::size_t c = 0; c < K; ++c) columns[c] = in[c].data();
+  h5::write_columns(g, name, columns, K, in[0].size(), units);
 }
 
 std::string temp_beside(const std::string& path) {
@@ -262,6 +263,11 @@ ParticleFile read_particle_file(const std::string& path) {
 }
 
 void write_particle_file(const std::string& path, const ParticleFile& pf, const ExtraWriter& extra) {
+  write_particle_file(path, pf, pf.provenance, extra);
+}
+
+void write_particle_file(const std::string& path, const ParticleFile& pf, const std::vector<Provenance>& provenance,
+                         const ExtraWriter& extra) {
   const Particles& p = pf.particles;
   std::size_t n = p.size();
   std::string h5name = fs::path(path).filename().string();
@@ -278,12 +284,12 @@ void write_particle_file(const std::string& path, const ParticleFile& pf, const 
       h5::Handle g = h5::create_group(f, "particles");
       h5::write(g, "id", p.id, "1");
       h5::write(g, "body", p.body, "1");
-      h5::write(g, "position", join(p.pos, n).data(), {n, 3}, "m");
-      h5::write(g, "velocity", join(p.vel, n).data(), {n, 3}, "m/s");
+      write_components(g, "position", p.pos, "m");
+      write_components(g, "velocity", p.vel, "m/s");
       h5::write(g, "mass", p.mass, "kg");
       h5::write(g, "density", p.density, "kg/m^3");
       h5::write(g, "reference_filling_factor", p.phi0, "1");
-      h5::write(g, "deviatoric_stress", join(p.stress, n).data(), {n, 6}, "Pa");
+      write_components(g, "deviatoric_stress", p.stress, "Pa");
       h5::write(g, "clump", p.clump, "1");
       if (!p.fragment.empty()) h5::write(g, "fragment", p.fragment, "1");
       if (!p.yield_density_plus.empty()) h5::write(g, "compaction_density", p.yield_density_plus, "kg/m^3");
@@ -294,7 +300,7 @@ void write_particle_file(const std::string& path, const ParticleFile& pf, const 
       h5::Handle g = h5::create_group(f, "parameters");
       h5::set_attr(g, "toml", pf.parameters);
     }
-    write_provenance(f, pf.provenance);
+    write_provenance(f, provenance);
     if (extra) extra(f);
     if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw Error("cannot write file", tmp);
   });

@@ -40,6 +40,10 @@ using ExtraWriter = std::function<void(hid_t file)>;
 // Writes `path` and its `.xmf` sidecar atomically: both go to temporary
 // files beside the targets and are renamed at the end.
 void write_particle_file(const std::string& path, const ParticleFile& pf, const ExtraWriter& extra = {});
+// The same with `provenance` in place of pf.provenance (a stage's record
+// appended without a copy of the particles).
+void write_particle_file(const std::string& path, const ParticleFile& pf, const std::vector<Provenance>& provenance,
+                         const ExtraWriter& extra = {});
 
 // Before any work: refuses an existing output without --force and an output
 // that is one of the inputs; checks that the folder is writable.

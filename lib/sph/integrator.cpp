@@ -1,5 +1,6 @@
 #include "integrator.hpp"
 
+#include "material.hpp"
 #include "scene.hpp"
 
 #include <omp.h>
@@ -92,14 +93,26 @@ double serial_sum(const std::vector<double>& v) {
   for (std::size_t i = n8; i < n; ++i) total += v[i];
   return total;
 }
+// The same sum of the v[i] with regime[i] == r, the others added as 0: the
+// same bits as serial_sum of an array that holds 0 there.
+double serial_sum_where(const std::vector<double>& v, const std::vector<std::uint8_t>& regime, Regime r) {
+  const auto code = std::uint8_t(r);
+  double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  const std::size_t n = v.size(), n8 = n / 8 * 8;
+  for (std::size_t i = 0; i < n8; i += 8)
+    for (int k = 0; k < 8; ++k) s[k] += regime[i + k] == code ? v[i + k] : 0.0;
+  double total = ((s[0] + s[4]) + (s[2] + s[6])) + ((s[1] + s[5]) + (s[3] + s[7]));
+  for (std::size_t i = n8; i < n; ++i) total += regime[i] == code ? v[i] : 0.0;
+  return total;
+}
 }  // namespace
 
 void Integrator::book_step(double viscous_work, double art_stress_work) {
   ledger_.work_viscosity += viscous_work;
   ledger_.work_art_stress += art_stress_work;
-  ledger_.work_compaction += serial_sum(step_ledger_.compaction);
-  ledger_.work_tension += serial_sum(step_ledger_.tension);
-  ledger_.work_shear += serial_sum(step_ledger_.shear);
+  ledger_.work_compaction += serial_sum_where(step_ledger_.pressure_work, step_ledger_.regime, Regime::Compaction);
+  ledger_.work_tension += serial_sum_where(step_ledger_.pressure_work, step_ledger_.regime, Regime::Tension);
+  ledger_.work_shear += serial_sum(step_ledger_.shear_work);
   ledger_.work_modulus += serial_sum(step_ledger_.modulus);
 }
 
@@ -112,7 +125,7 @@ void Integrator::permute_half_step(const std::vector<std::uint32_t>& order) {
   permute_array(step_ledger_.compliance_before, order, scratch_);
   permute_array(step_ledger_.pressure_work, order, scratch_);
   permute_array(step_ledger_.shear_work, order, scratch_);
-  permute_array(step_ledger_.shear_limited, order, scratch_);
+  permute_array(step_ledger_.shear_limited, order, scratch_bytes_);
 }
 
 void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
@@ -253,7 +266,7 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
     for (int c = 0; c < 6; ++c) p.stress[c][a] = Sh_[c][a] + half * k1_.dS[c][a];
     step_ledger_.pressure_work[a] += half * k1_.power_pressure[a];
     step_ledger_.shear_work[a] += half * k1_.power_shear[a];
-    if (k1_.stress_scale[a] < 1.0) step_ledger_.shear_limited[a] = 1.0;
+    if (k1_.stress_scale[a] < 1.0) step_ledger_.shear_limited[a] = 1;
   }
   viscous_power += serial_sum(k1_.power_viscous);
   art_power += serial_sum(k1_.power_art_stress);

@@ -126,6 +126,7 @@ class Integrator {
   bool ledger_started_ = false;  // step_ledger_ holds the start of the next step
   EnergyLedger ledger_;
   std::vector<double> scratch_;
+  std::vector<std::uint8_t> scratch_bytes_;  // the same for the byte arrays
 };
 
 }  // namespace dustsph

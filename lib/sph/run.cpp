@@ -159,15 +159,22 @@ RunState Simulation::run() {
   const double t_eps = 1e-12 * rp_.t_end;
   if (state_.log.empty()) state_.log.push_back(diagnostics(StepResult{}));
 
+  // The last good state is written with pf_'s header: its particles, time
+  // and step are swapped in for the write, not copied, and swapped back.
   auto keep_last_good = [&](const std::string& what) {
     state_.ledger = integrator_.ledger();
-    ParticleFile good = pf_;
-    good.particles = last_good;
-    good.time = t_last_good;
-    good.step = step_last_good;
     RunState s = state_;
     s.stop_reason = what;
-    write_(last_good_path(output_), good, s);
+    struct SwapIn {
+      ParticleFile& pf;
+      Particles& particles;
+      double time;
+      std::int64_t step;
+      void swap() { std::swap(pf.particles, particles), std::swap(pf.time, time), std::swap(pf.step, step); }
+      ~SwapIn() { swap(); }
+    } in{pf_, last_good, t_last_good, step_last_good};
+    in.swap();
+    write_(last_good_path(output_), pf_, s);
   };
 
   StepResult r;

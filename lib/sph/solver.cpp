@@ -43,16 +43,15 @@ class SolverImpl final : public Solver {
       // state: the rates already saw the limited S, so the trial's excess
       // over the yield surface was never paid for by the kinetic energy.)
       const double bulk_end = law_.bulk_energy_at(p, a);
-      const double dissipated = ledger->pressure_work[a] - (bulk_end - ledger->bulk_before[a]);
-      ledger->compaction[a] = o.regime == Regime::Compaction ? dissipated : 0.0;
-      ledger->tension[a] = o.regime == Regime::Tension ? dissipated : 0.0;
+      ledger->pressure_work[a] -= bulk_end - ledger->bulk_before[a];
+      ledger->regime[a] = std::uint8_t(o.regime);
       const double g = law_.shear_compliance_at(p, a), g0 = ledger->compliance_before[a];
       const double modulus = -(g - g0) * 0.5 * (shear_square + ledger->shear_square_before[a]);
       ledger->modulus[a] = modulus;
       const bool limited = o.shear_factor < 1.0 || ledger->shear_limited[a] > 0;
       const double shear_square_end = stress_square(S);
       const double shear_change = shear_square_end * g - ledger->shear_square_before[a] * g0;
-      ledger->shear[a] = limited ? ledger->shear_work[a] - shear_change - modulus : 0.0;
+      ledger->shear_work[a] = limited ? ledger->shear_work[a] - shear_change - modulus : 0.0;
       // The end of this step is the start of the next (StepLedger).
       ledger->bulk_before[a] = bulk_end, ledger->shear_square_before[a] = shear_square_end;
       ledger->compliance_before[a] = g;

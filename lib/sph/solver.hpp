@@ -2,6 +2,7 @@
 // material law, artificial viscosity, artificial stress and XSPH are template
 // parameters of one implementation, so a scene pays only for what it uses.
 #pragma once
+#include <cstdint>
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -24,14 +25,19 @@ class Scene;
 // into the start arrays, ready for the next step.
 struct StepLedger {
   std::vector<double> bulk_before, shear_square_before, compliance_before;  // at the start
-  // Over the step: the pressure's and the deviatoric stress's work [J], and
+  // Over the step: the pressure's and the deviatoric stress's work [J]. The
+  // commit replaces them with what the step's plastic flow took [J]: the
+  // bulk's, booked to the branch in `regime`, and the von Mises limiter's (0
+  // where it did not act), so that no array of its own holds them.
+  std::vector<double> pressure_work, shear_work;
+  std::vector<double> modulus;  // the commit's W_g [J]
   // 1 where the rates saw S limited (Rates::stress_scale < 1), else 0.
-  std::vector<double> pressure_work, shear_work, shear_limited;
-  std::vector<double> compaction, tension, shear, modulus;  // out
+  std::vector<std::uint8_t> shear_limited;
+  std::vector<std::uint8_t> regime;  // the commit's Regime (material.hpp)
   void resize(std::size_t n) {
-    for (auto* v : {&bulk_before, &shear_square_before, &compliance_before, &pressure_work, &shear_work,
-                    &shear_limited, &compaction, &tension, &shear, &modulus})
+    for (auto* v : {&bulk_before, &shear_square_before, &compliance_before, &pressure_work, &shear_work, &modulus})
       v->resize(n);
+    shear_limited.resize(n), regime.resize(n);
   }
 };
 

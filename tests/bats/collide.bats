@@ -103,6 +103,19 @@ PY
   assert_clean_failure 1 collide out.h5 "time step collapsed"
   [[ "$stderr" == *"particle id"* ]]
   assert_file_exists out.lastgood.h5
+  # the state before the failed step: the input's particles, time and step,
+  # the provenance of both stages and the reason
+  run $PY - <<'PY'
+import h5py, numpy as np
+a, g = h5py.File("in.h5"), h5py.File("out.lastgood.h5")
+assert g.attrs["time"] == 0 and g.attrs["step"] == 0, (g.attrs["time"], g.attrs["step"])
+for k in ["id", "position", "velocity", "density", "deviatoric_stress", "mass"]:
+    assert np.array_equal(a["particles"][k][:], g["particles"][k][:]), k
+tools = [g["provenance"][p].attrs["tool"] for p in sorted(g["provenance"])]
+assert tools == ["mkgrid", "collide"], tools
+assert "time step collapsed" in g["run"].attrs["stop_reason"], g["run"].attrs["stop_reason"]
+PY
+  assert_success
 }
 
 @test "speeds above the calibration give a warning" {
