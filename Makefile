@@ -101,4 +101,7 @@ clean:
 	rm -rf build bin $(BUILD) $(BINDIR)
 
 -include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(TOOL_SRC:tools/%.cpp=$(BUILD)/tools/%.d)
-.SECONDARY:
+# The tools' objects are kept after the link. Only they: with every target
+# secondary, a header named in a dependency file that no longer exists (a
+# header moved or removed) would not make its objects stale.
+.SECONDARY: $(TOOL_SRC:tools/%.cpp=$(BUILD)/tools/%.o)
