@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -26,12 +27,14 @@ namespace dustsph {
 
 // The neighbours of one particle: their indices, in candidate order (one
 // buffer per thread), with room for the vector selection's overhang. The
-// indices are 64-bit, as wide as the doubles they fetch: the pair loop's
+// compiler's loops take them 64-bit, as wide as the doubles they fetch: the
 // eight lanes then take one 512-bit register a value (with 32-bit indices
 // GCC splits each value over two 256-bit registers and spills its sums;
-// docs/performance.md).
+// docs/performance.md). The hand-written pair loop, which reads them one by
+// one, takes them 32-bit, as the selection makes them.
+template <class Index>
 struct NeighbourList {
-  std::vector<std::int64_t> index;
+  std::vector<Index> index;
   void reserve(std::size_t n) {
     if (index.size() < n + 16) index.resize(n + 16);
   }
@@ -77,8 +80,10 @@ class CandidateBuffer {
   // in double precision from (px, py, pz), the arrays the candidates were
   // loaded from. `out` has room for size + 16 entries (the vector
   // selection's overhang).
+  template <class Index>
   std::size_t select(double xa, double ya, double za, double h2, const std::vector<double>& px,
-                     const std::vector<double>& py, const std::vector<double>& pz, std::int64_t* out) const {
+                     const std::vector<double>& py, const std::vector<double>& pz, Index* out) const {
+    static_assert(std::is_same_v<Index, std::int64_t> || std::is_same_v<Index, std::uint32_t>);
     std::size_t m = 0;
 #if defined(__AVX512F__)
     // The rounding of the single-precision r^2 near h^2: each relative
@@ -106,21 +111,26 @@ class CandidateBuffer {
         near = __mmask16(near & (near - 1));
         if (exact_r2(xa, ya, za, px, py, pz, index_[k + std::size_t(l)]) < h2) keep = __mmask16(keep | (1u << l));
       }
-      // The kept 32-bit indices, compressed, then widened in two halves of
-      // eight and stored unmasked.
+      // The kept 32-bit indices, compressed and stored unmasked; for 64-bit
+      // output widened in two halves of eight first.
       const __m512i ids = _mm512_maskz_compress_epi32(
           keep, _mm512_loadu_si512(reinterpret_cast<const void*>(index_.data() + k)));
-      // (The zero-masked forms with every lane kept compile to the same
-      // instructions as the plain ones, which GCC 12 wrongly reports as
-      // reading an uninitialised register.)
-      _mm512_storeu_si512(out + m, _mm512_maskz_cvtepu32_epi64(0xff, _mm512_maskz_extracti64x4_epi64(0xff, ids, 0)));
-      _mm512_storeu_si512(out + m + 8,
-                          _mm512_maskz_cvtepu32_epi64(0xff, _mm512_maskz_extracti64x4_epi64(0xff, ids, 1)));
+      if constexpr (sizeof(Index) == 4) {
+        _mm512_storeu_si512(out + m, ids);
+      } else {
+        // (The zero-masked forms with every lane kept compile to the same
+        // instructions as the plain ones, which GCC 12 wrongly reports as
+        // reading an uninitialised register.)
+        _mm512_storeu_si512(out + m,
+                            _mm512_maskz_cvtepu32_epi64(0xff, _mm512_maskz_extracti64x4_epi64(0xff, ids, 0)));
+        _mm512_storeu_si512(out + m + 8,
+                            _mm512_maskz_cvtepu32_epi64(0xff, _mm512_maskz_extracti64x4_epi64(0xff, ids, 1)));
+      }
       m += std::size_t(__builtin_popcount(keep));
     }
 #else
     for (std::size_t k = 0; k < size; ++k) {
-      out[m] = std::int64_t(index_[k]);
+      out[m] = Index(index_[k]);
       m += exact_r2(xa, ya, za, px, py, pz, index_[k]) < h2;
     }
 #endif
@@ -141,12 +151,29 @@ class CandidateBuffer {
     const std::size_t n = b1 - b0;
     std::uint32_t* __restrict idx = index_.data() + size;
     float *__restrict cx = x_.data() + size, *__restrict cy = y_.data() + size, *__restrict cz = z_.data() + size;
+#if defined(__AVX512F__)
+    // Eight a vector; the last, partial one loads masked and stores whole
+    // (the buffer has room for a vector beyond its end). (The conversion's
+    // zero-masked form with every lane kept compiles to the plain one, which
+    // GCC 12 wrongly reports as reading an uninitialised register.)
+    const __m512d ox = _mm512_set1_pd(x0_), oy = _mm512_set1_pd(y0_), oz = _mm512_set1_pd(z0_);
+    __m256i id = _mm256_add_epi32(_mm256_set1_epi32(int(b0)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256i eight = _mm256_set1_epi32(8);
+    for (std::size_t i = 0; i < n; i += 8, id = _mm256_add_epi32(id, eight)) {
+      const __mmask8 live = n - i >= 8 ? __mmask8(0xff) : __mmask8((1u << (n - i)) - 1);
+      const std::size_t b = b0 + i;
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(idx + i), id);
+      _mm256_storeu_ps(cx + i, _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_maskz_loadu_pd(live, px + b), ox)));
+      _mm256_storeu_ps(cy + i, _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_maskz_loadu_pd(live, py + b), oy)));
+      _mm256_storeu_ps(cz + i, _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_maskz_loadu_pd(live, pz + b), oz)));
+    }
+#else
     const double ox = x0_, oy = y0_, oz = z0_;
-#pragma omp simd
     for (std::size_t i = 0; i < n; ++i) {
       idx[i] = b0 + std::uint32_t(i);
       cx[i] = float(px[b0 + i] - ox), cy[i] = float(py[b0 + i] - oy), cz[i] = float(pz[b0 + i] - oz);
     }
+#endif
   }
   void grow(std::size_t n) { index_.resize(n), x_.resize(n), y_.resize(n), z_.resize(n); }
 

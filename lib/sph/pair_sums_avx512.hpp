@@ -76,7 +76,7 @@ inline double largest(__m512d v) {
 // Fields first .. first + 7 of the records of idx[0 .. 8) into f[0 .. 8),
 // f[k] holding field first + k of the eight neighbours: unpack pairs of
 // records, then exchange 128-bit lanes twice.
-inline void transpose8(const NeighbourRecords& rec, const std::int64_t* idx, int first, __m512d* f) {
+inline void transpose8(const NeighbourRecords& rec, const std::uint32_t* idx, int first, __m512d* f) {
   __m512d a[8], t[8], u[8];
   for (int i = 0; i < 8; ++i) a[i] = _mm512_load_pd(rec.record(std::size_t(idx[i])) + first);
   for (int i = 0; i < 4; ++i) {
@@ -100,7 +100,7 @@ inline void transpose8(const NeighbourRecords& rec, const std::int64_t* idx, int
 // The sums of particle a over the neighbours idx[0 .. m8), m8 a multiple of
 // eight (padded with a); ra is a's own record.
 template <bool Switch>
-inline void pair_sums_avx512(const NeighbourRecords& rec, const std::int64_t* idx, std::size_t m8, const double* ra,
+inline void pair_sums_avx512(const NeighbourRecords& rec, const std::uint32_t* idx, std::size_t m8, const double* ra,
                              const PairConstants& k, PairSums& out) {
   using namespace avx512;
   const __m512d xa = _mm512_set1_pd(ra[kRecX]), ya = _mm512_set1_pd(ra[kRecY]), za = _mm512_set1_pd(ra[kRecZ]);

@@ -164,8 +164,9 @@ struct StageScratch {
 // exact zeros for the pair (a, a) (x_aa = v_aa = 0, so grad W_aa = 0 and
 // mu_aa = 0), so a needs no test of its own in the selection. The cells are
 // shared among the threads; each particle is visited once, by one thread,
-// so f may write particle a's values.
-template <class F>
+// so f may write particle a's values. The indices are Index, 64-bit unless
+// the caller asks for 32 (NeighbourList).
+template <class Index = std::int64_t, class F>
 std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int reach, double h2, F&& f) {
   const auto& order = grid.order();
   const auto &x = p.pos[0], &y = p.pos[1], &z = p.pos[2];
@@ -173,7 +174,7 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
 #pragma omp parallel reduction(+ : pairs)
   {
     CandidateBuffer cb;
-    NeighbourList nb;
+    NeighbourList<Index> nb;
     // Chunks of consecutive cells, so that most cells follow the previous
     // one in their column and the cursor spares the block's lookups.
 #pragma omp for schedule(dynamic, 64)
@@ -478,7 +479,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   // in the vector pair loop (pair_sums_avx512.hpp, the neighbours' values
   // from their records), otherwise in the generic loop below, the
   // neighbours' values gathered straight from the particle arrays.
-  const auto pair_loop = [&](std::uint32_t a, std::int64_t* __restrict bidx, std::size_t m) {
+  // The vector pair loop takes the neighbours' indices 32-bit, the generic
+  // loop 64-bit: each is compiled for its own.
+  const auto pair_loop = [&](std::uint32_t a, auto* __restrict bidx, std::size_t m) {
     const double xa = x[a], ya = y[a], za = z[a];
     const double vxa = vx[a], vya = vy[a], vza = vz[a], rho_a = p.density[a];
     const double Pa0 = s.P[0][a], Pa1 = s.P[1][a], Pa2 = s.P[2][a], Pa3 = s.P[3][a], Pa4 = s.P[4][a],
@@ -496,7 +499,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double art_power = 0;  // sum_b m_b f^n (R_a + R_b) : (v_ab (x) grad W_ab)
     double div_vol = 0;    // sum_b V_b v_ab . grad W_ab (the continuity's, with own strain weights)
 #if defined(__AVX512F__)
-    if (kVector && vector) {
+    if constexpr (sizeof(*bidx) == 4) {
       const std::size_t m8 = (m + 7) / 8 * 8;
       for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
       PairSums sums;
@@ -670,7 +673,13 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     // Signal speed for the Courant limit (Monaghan 1992 form).
     out.signal[a] = s.long_speed[a] + (Viscosity ? 0.6 * (sp.alpha * ca + sp.beta * mu_max) : 0.0);
   };
-  out.interactions = for_each_neighbourhood(p, grid, reach, h2, pair_loop);
+  if constexpr (kVector) {
+    if (vector) {
+      out.interactions = for_each_neighbourhood<std::uint32_t>(p, grid, reach, h2, pair_loop);
+      return;
+    }
+  }
+  out.interactions = for_each_neighbourhood<std::int64_t>(p, grid, reach, h2, pair_loop);
 }
 
 }  // namespace dustsph

@@ -395,11 +395,12 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
     }
     ASSERT_EQ(grid.sorted(), bool(sorted));
     CandidateBuffer cb;
-    NeighbourList nb;
+    NeighbourList<std::int64_t> nb;
+    NeighbourList<std::uint32_t> nb32;  // the vector pair loop's width
     std::size_t total = 0;
     for (std::size_t c = 0; c < grid.cells(); ++c) {
       cb.load(grid, c, 2, p.pos[0], p.pos[1], p.pos[2]);
-      nb.reserve(cb.size);
+      nb.reserve(cb.size), nb32.reserve(cb.size);
       std::vector<std::uint32_t> cand;
       grid.for_each_neighbour_cell(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
         for (std::uint32_t t = b0; t < b1; ++t) cand.push_back(grid.order()[t]);
@@ -415,6 +416,9 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
         const std::size_t m = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
                                         p.pos[2], nb.index.data());
         ASSERT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
+        const std::size_t m32 = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
+                                          p.pos[2], nb32.index.data());
+        ASSERT_EQ(std::vector<std::uint32_t>(nb32.index.begin(), nb32.index.begin() + m32), want);
         total += m;
       }
     }
@@ -447,7 +451,7 @@ TEST(SphRates, NeighbourSelectionDecidesTheBandInDoublePrecision) {
   const std::int64_t c = grid.cell_of(x0, y0, z0);
   ASSERT_GE(c, 0);
   CandidateBuffer cb;
-  NeighbourList nb;
+  NeighbourList<std::int64_t> nb;
   cb.load(grid, std::size_t(c), 2, p.pos[0], p.pos[1], p.pos[2]);
   nb.reserve(cb.size);
   std::vector<std::uint32_t> cand, want;
