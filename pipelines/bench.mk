@@ -17,10 +17,17 @@
 # and the default, with their median speed-up and interactions/s.
 # ==============================================================================
 
-BENCH_DIR      := $(DOCS)/bench
+BENCH_DIR      ?= $(DOCS)/bench
 BENCH_STEPS    ?= 3
 BENCH_PAIRS    ?= 5
 BENCH_BASELINE ?= 3406b4c
+# What the baseline runs (its row's label) and its passes over the
+# neighbours a step; another baseline, e.g. the default before the energy
+# ledger, into its own folder:
+#   make bench BENCH_BASELINE=fa2c2ac BENCH_DIR=../docs/bench/fa2c2ac BENCH_PASSES=1 \
+#     BENCH_NOTE="the default before the energy ledger: leapfrog, lagged switch"
+BENCH_NOTE     ?= Heun, the pair loop before; no switch
+BENCH_PASSES   ?= 2
 BENCH_BASE_DIR := $(ROOT)/build/baseline/$(BENCH_BASELINE)
 BENCH_FILES := $(BENCH_DIR)/sphbench_full_t1.txt $(BENCH_DIR)/sphbench_full_t2.txt \
                $(BENCH_DIR)/sphbench_half_t2.txt $(BENCH_DIR)/sphbench_quarter_t2.txt
@@ -74,5 +81,6 @@ $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
 	mv $@.part $@
 
 $(BENCH_DIR)/step.md: $(BENCH_DIR)/step_raw.txt bench/compare.py
-	$(PY) bench/compare.py --baseline $(BENCH_BASELINE) $< > $@.part
+	$(PY) bench/compare.py --baseline $(BENCH_BASELINE) --baseline-note "$(BENCH_NOTE)" \
+	  --baseline-passes "$(BENCH_PASSES)" $< > $@.part
 	mv $@.part $@
