@@ -1,7 +1,6 @@
 #include "h5.hpp"
 
 #include <algorithm>
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>

@@ -94,7 +94,10 @@ double serial_sum(const std::vector<double>& v) {
   return total;
 }
 // The same sum of the v[i] with regime[i] == r, the others added as 0: the
-// same bits as serial_sum of an array that holds 0 there.
+// same bits as serial_sum of an array that holds 0 there. (A loop of its own:
+// serial_sum as a template of both moved which sums the compiler inlines,
+// and so which of the ledger's products it fuses with the additions after
+// them, and /log/work_viscosity by its last bits.)
 double serial_sum_where(const std::vector<double>& v, const std::vector<std::uint8_t>& regime, Regime r) {
   const auto code = std::uint8_t(r);
   double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};

@@ -48,7 +48,8 @@ class CandidateBuffer {
  public:
   std::size_t size = 0;  // number of candidates
 
-  void load(const CellGrid& grid, std::size_t c, int reach, const std::vector<double>& px,
+  // The candidates of cell c for the support sqrt(h2) [m].
+  void load(const CellGrid& grid, std::size_t c, int reach, double h2, const std::vector<double>& px,
             const std::vector<double>& py, const std::vector<double>& pz) {
     const auto& order = grid.order();
     const std::uint32_t a0 = order[grid.begin(c)];
@@ -57,9 +58,11 @@ class CandidateBuffer {
     grid.for_each_block_run(c, reach, cursor_, [&](std::uint32_t b0, std::uint32_t b1) {
       const std::size_t end = size + (b1 - b0);
       if (index_.size() < end + kWidth) grow(2 * end + kWidth);
+#if defined(__AVX512F__)
       if (grid.sorted())  // a run of consecutive particles: a vector copy
         copy_run(b0, b1, px.data(), py.data(), pz.data());
       else
+#endif
         for (std::uint32_t k = b0, q = std::uint32_t(size); k < b1; ++k, ++q) {
           const std::uint32_t b = order[k];
           index_[q] = b;
@@ -69,33 +72,23 @@ class CandidateBuffer {
     });
     // Far-away padding to a whole vector: no lane needs a mask.
     for (std::size_t q = size; q < size + kWidth; ++q) index_[q] = 0, x_[q] = y_[q] = z_[q] = kFar;
-    // Every candidate of the block, and a particle of the cell, lies within
-    // E = (reach + 1) cells of the cell's first particle along each axis.
-    extent_ = (reach + 1) * grid.cell_size();
+    set_band(h2, (reach + 1) * grid.cell_size());
   }
 
-  // Writes the candidates closer than sqrt(h2) to (xa, ya, za) to `out`, in
-  // candidate order (a particle there is among them: r = 0); returns their
-  // number. The test is r^2 < h2 with r^2 = fma(dz, dz, fma(dy, dy, dx dx))
-  // in double precision from (px, py, pz), the arrays the candidates were
-  // loaded from. `out` has room for size + 16 entries (the vector
-  // selection's overhang).
+  // Writes the candidates closer than the support sqrt(h2) of load() to
+  // (xa, ya, za) to `out`, in candidate order (a particle there is among
+  // them: r = 0); returns their number. The test is r^2 < h2 with
+  // r^2 = fma(dz, dz, fma(dy, dy, dx dx)) in double precision from
+  // (px, py, pz), the arrays the candidates were loaded from. `out` has room
+  // for size + 16 entries (the vector selection's overhang).
   template <class Index>
-  std::size_t select(double xa, double ya, double za, double h2, const std::vector<double>& px,
-                     const std::vector<double>& py, const std::vector<double>& pz, Index* out) const {
+  std::size_t select(double xa, double ya, double za, const std::vector<double>& px, const std::vector<double>& py,
+                     const std::vector<double>& pz, Index* out) const {
+    const double h2 = h2_;
     static_assert(std::is_same_v<Index, std::int64_t> || std::is_same_v<Index, std::uint32_t>);
     std::size_t m = 0;
 #if defined(__AVX512F__)
-    // The rounding of the single-precision r^2 near h^2: each relative
-    // coordinate (at most E) is rounded once (eps E), their differences
-    // (at most about h near the threshold) once more (eps h), and the sum
-    // of the squares three times (3 eps h^2), so that
-    //   |r^2_single - r^2| <= eps (4 sqrt(3) h E + 2 sqrt(3) h^2 + 3 h^2),
-    // eps = 2^-24. The band is 16 times wider than the first two terms'
-    // bound together with the third's; h2 itself is far above the band.
-    const double h = std::sqrt(h2), eps = 0x1p-24;
-    const double band = 16.0 * eps * (7.0 * h * extent_ + 7.0 * h2);
-    const __m512 lo = _mm512_set1_ps(float(h2 - band)), hi = _mm512_set1_ps(float(h2 + band));
+    const __m512 lo = _mm512_set1_ps(band_lo_), hi = _mm512_set1_ps(band_hi_);
     const __m512 ua = _mm512_set1_ps(float(xa - x0_)), va = _mm512_set1_ps(float(ya - y0_)),
                  wa = _mm512_set1_ps(float(za - z0_));
     for (std::size_t k = 0; k < size; k += kWidth) {
@@ -141,21 +134,36 @@ class CandidateBuffer {
   static constexpr std::size_t kWidth = 16;  // candidates a vector
   static constexpr float kFar = 1e18f;       // the padding's coordinate [m]: r^2 ~ 1e36, finite
 
+  // The band [lo, hi) of single-precision r^2 around h2 that the double
+  // test decides, for candidates within E [m] of the cell's first particle
+  // along each axis ((reach + 1) cells: the block, and the cell's own
+  // particles). Each relative coordinate (at most E) is rounded once
+  // (eps E), their differences (at most about h near the threshold) once
+  // more (eps h), and the sum of the squares three times (3 eps h^2), so that
+  //   |r^2_single - r^2| <= eps (4 sqrt(3) h E + 2 sqrt(3) h^2 + 3 h^2),
+  // eps = 2^-24. The band is 16 times wider than the first two terms'
+  // bound together with the third's; h2 itself is far above the band.
+  void set_band(double h2, double extent) {
+    const double h = std::sqrt(h2), eps = 0x1p-24;
+    const double band = 16.0 * eps * (7.0 * h * extent + 7.0 * h2);
+    h2_ = h2, band_lo_ = float(h2 - band), band_hi_ = float(h2 + band);
+  }
   static double exact_r2(double xa, double ya, double za, const std::vector<double>& px,
                          const std::vector<double>& py, const std::vector<double>& pz, std::uint32_t b) {
     const double dx = xa - px[b], dy = ya - py[b], dz = za - pz[b];
     return std::fma(dz, dz, std::fma(dy, dy, dx * dx));
   }
+#if defined(__AVX512F__)
+  // The run [b0, b1) of the arrays in cell order: eight a vector; the last,
+  // partial one loads masked and stores whole (the buffer has room for a
+  // vector beyond its end). (The conversion's zero-masked form with every
+  // lane kept compiles to the plain one, which GCC 12 wrongly reports as
+  // reading an uninitialised register.)
   void copy_run(std::uint32_t b0, std::uint32_t b1, const double* __restrict px, const double* __restrict py,
                 const double* __restrict pz) {
     const std::size_t n = b1 - b0;
     std::uint32_t* __restrict idx = index_.data() + size;
     float *__restrict cx = x_.data() + size, *__restrict cy = y_.data() + size, *__restrict cz = z_.data() + size;
-#if defined(__AVX512F__)
-    // Eight a vector; the last, partial one loads masked and stores whole
-    // (the buffer has room for a vector beyond its end). (The conversion's
-    // zero-masked form with every lane kept compiles to the plain one, which
-    // GCC 12 wrongly reports as reading an uninitialised register.)
     const __m512d ox = _mm512_set1_pd(x0_), oy = _mm512_set1_pd(y0_), oz = _mm512_set1_pd(z0_);
     __m256i id = _mm256_add_epi32(_mm256_set1_epi32(int(b0)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
     const __m256i eight = _mm256_set1_epi32(8);
@@ -167,20 +175,15 @@ class CandidateBuffer {
       _mm256_storeu_ps(cy + i, _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_maskz_loadu_pd(live, py + b), oy)));
       _mm256_storeu_ps(cz + i, _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_maskz_loadu_pd(live, pz + b), oz)));
     }
-#else
-    const double ox = x0_, oy = y0_, oz = z0_;
-    for (std::size_t i = 0; i < n; ++i) {
-      idx[i] = b0 + std::uint32_t(i);
-      cx[i] = float(px[b0 + i] - ox), cy[i] = float(py[b0 + i] - oy), cz[i] = float(pz[b0 + i] - oz);
-    }
-#endif
   }
+#endif
   void grow(std::size_t n) { index_.resize(n), x_.resize(n), y_.resize(n), z_.resize(n); }
 
   std::vector<std::uint32_t> index_;  // the candidates' particle indices
   std::vector<float> x_, y_, z_;      // their positions relative to (x0, y0, z0) [m]
   double x0_ = 0, y0_ = 0, z0_ = 0;   // the cell's first particle [m]
-  double extent_ = 0;                 // E [m]
+  double h2_ = 0;                     // the support squared [m^2]
+  float band_lo_ = 0, band_hi_ = 0;   // set_band [m^2]
   CellGrid::BlockCursor cursor_;      // the block of the previous cell
 };
 

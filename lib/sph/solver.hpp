@@ -2,8 +2,8 @@
 // material law, artificial viscosity, artificial stress and XSPH are template
 // parameters of one implementation, so a scene pays only for what it uses.
 #pragma once
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>

@@ -179,11 +179,11 @@ std::size_t for_each_neighbourhood(const Particles& p, const CellGrid& grid, int
     // one in their column and the cursor spares the block's lookups.
 #pragma omp for schedule(dynamic, 64)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
-      cb.load(grid, c, reach, x, y, z);
+      cb.load(grid, c, reach, h2, x, y, z);
       nb.reserve(cb.size);
       for (std::uint32_t k = grid.begin(c); k < grid.end(c); ++k) {
         const std::uint32_t a = order[k];
-        const std::size_t m = cb.select(x[a], y[a], z[a], h2, x, y, z, nb.index.data());
+        const std::size_t m = cb.select(x[a], y[a], z[a], x, y, z, nb.index.data());
         pairs += m - 1;
         f(a, nb.index.data(), m);
       }

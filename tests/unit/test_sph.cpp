@@ -399,7 +399,7 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
     NeighbourList<std::uint32_t> nb32;  // the vector pair loop's width
     std::size_t total = 0;
     for (std::size_t c = 0; c < grid.cells(); ++c) {
-      cb.load(grid, c, 2, p.pos[0], p.pos[1], p.pos[2]);
+      cb.load(grid, c, 2, kH * kH, p.pos[0], p.pos[1], p.pos[2]);
       nb.reserve(cb.size), nb32.reserve(cb.size);
       std::vector<std::uint32_t> cand;
       grid.for_each_neighbour_cell(c, 2, [&](std::uint32_t b0, std::uint32_t b1) {
@@ -413,10 +413,10 @@ TEST(SphRates, NeighbourSelectionEqualsTheDistanceTest) {
           const double dx = p.pos[0][a] - p.pos[0][b], dy = p.pos[1][a] - p.pos[1][b], dz = p.pos[2][a] - p.pos[2][b];
           if (std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
         }
-        const std::size_t m = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
+        const std::size_t m = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], p.pos[0], p.pos[1],
                                         p.pos[2], nb.index.data());
         ASSERT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
-        const std::size_t m32 = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], kH * kH, p.pos[0], p.pos[1],
+        const std::size_t m32 = cb.select(p.pos[0][a], p.pos[1][a], p.pos[2][a], p.pos[0], p.pos[1],
                                           p.pos[2], nb32.index.data());
         ASSERT_EQ(std::vector<std::uint32_t>(nb32.index.begin(), nb32.index.begin() + m32), want);
         total += m;
@@ -452,7 +452,7 @@ TEST(SphRates, NeighbourSelectionDecidesTheBandInDoublePrecision) {
   ASSERT_GE(c, 0);
   CandidateBuffer cb;
   NeighbourList<std::int64_t> nb;
-  cb.load(grid, std::size_t(c), 2, p.pos[0], p.pos[1], p.pos[2]);
+  cb.load(grid, std::size_t(c), 2, kH * kH, p.pos[0], p.pos[1], p.pos[2]);
   nb.reserve(cb.size);
   std::vector<std::uint32_t> cand, want;
   grid.for_each_neighbour_cell(std::size_t(c), 2, [&](std::uint32_t b0, std::uint32_t b1) {
@@ -462,7 +462,7 @@ TEST(SphRates, NeighbourSelectionDecidesTheBandInDoublePrecision) {
     const double dx = x0 - p.pos[0][b], dy = y0 - p.pos[1][b], dz = z0 - p.pos[2][b];
     if (std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < kH * kH) want.push_back(b);
   }
-  const std::size_t m = cb.select(x0, y0, z0, kH * kH, p.pos[0], p.pos[1], p.pos[2], nb.index.data());
+  const std::size_t m = cb.select(x0, y0, z0, p.pos[0], p.pos[1], p.pos[2], nb.index.data());
   EXPECT_EQ(std::vector<std::uint32_t>(nb.index.begin(), nb.index.begin() + m), want);
   EXPECT_GT(want.size(), 150u);        // about half of the 400 inside, and the particle itself
   EXPECT_LT(want.size(), 250u);
