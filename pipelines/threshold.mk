@@ -196,7 +196,8 @@ $(TH_DIR)/%/bodies.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(ROOT)/pipelines/thresh
 # to 0.3 s) instead of bisected; finer than the paper's (res fine: dx 2.0 mm,
 # h 7.5 mm, 636,386 particles; outcome.mk) the same, with the frozen default
 # at FINE_V. A fine run took 7,976 s at 10 m/s (one thread beside other
-# runs, the last 16 minutes two; docs/outcome/threshold.md); it is resumable (collide writes
+# runs, the last 16 minutes two) and 3,761 s at 11 m/s (two idle threads;
+# docs/outcome/threshold.md); it is resumable (collide writes
 # its checkpoint every ten minutes of wall time and on SIGTERM).
 FINE_V ?= 10 11
 # TH_BRACKET_ROW(res, variant, speeds): the row from the outcome runs.
