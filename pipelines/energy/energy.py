@@ -7,6 +7,12 @@
       log every 5 steps, fof, fourpop) in WORK, resumable (collide --resume);
       writes WORK/ledger.csv: collide's energy ledger (docs/collide.md) at
       every log row, and WORK/outcome.csv: the four-population outcome.
+  energy.py adopt --bin BIN --final runs/outcome/fine_v11_default/final.h5 --res fine --v 11
+                  --work runs/energy/fine_s0_default_v11 --label default
+      the same digest of a run made elsewhere (an outcome run of
+      outcome.mk, too long to make twice): fof and fourpop of its final
+      state, its step log as it was written (log interval and end time its
+      own).
   energy.py report --digests DIR --out docs/outcome/energy.md --figures DIR
       the page: each run's ledger at the census times (0.01, 0.02, 0.05,
       0.1 s and the end), where the impact energy went, and a figure per run
@@ -31,12 +37,35 @@ from dustsph.paper import RESOLUTIONS as RES  # noqa: E402
 from dustsph.plot import pyplot  # noqa: E402
 from dustsph.tables import read_csv, write_csv  # noqa: E402
 
-T_END = {"quarter": 0.3, "half": 0.2, "full": 0.3}
+T_END = {"quarter": 0.3, "half": 0.2, "full": 0.3, "fine": 0.3}
 LEDGER = [("time", "time"), ("E_kin", "kinetic_energy"), ("E_el", "elastic_energy"),
           ("W_visc", "work_viscosity"), ("W_comp", "work_plastic_compaction"),
           ("W_tens", "work_plastic_tension"), ("W_shear", "work_plastic_shear"),
           ("W_g", "work_shear_modulus"), ("residual", "energy_residual"), ("error", "energy_error")]
 CENSUS = [0.01, 0.02, 0.05, 0.1]
+
+
+def digest(a, final, t_end):
+    """WORK/ledger.csv and WORK/outcome.csv of the run whose output is `final`."""
+    b = lambda tool: os.path.join(a.bin, tool)
+    frag, pop = os.path.join(a.work, "fof.h5"), os.path.join(a.work, "pop.h5")
+    subprocess.run([b("fof"), "--quiet", "--force", final, "-o", frag], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    L = dustsph.read_log(final)
+    rows = [{k: "%.6e" % L[d][i] for k, d in LEDGER} for i in range(len(L["time"]))]
+    version = dustsph.collide_version(dustsph.read_provenance(final))
+    wall_run = float(dustsph.read_run(final)["wall_seconds"])
+    p = dustsph.read_attrs(pop)
+    m_tot = p["m1"] + p["m2"] + p["m_pw"] + p["m_sr"]
+    write_csv(os.path.join(a.work, "ledger.csv"), rows)
+    write_csv(os.path.join(a.work, "outcome.csv"), [{
+        "label": a.label, "resolution": a.res, "phi_sigma": "%g" % a.sigma, "v0": "%g" % a.v,
+        "t_end": "%g" % t_end, "m1_over_mtot": "%.4f" % (p["m1"] / m_tot), "N_pw": int(p["N_pw"]),
+        "N_sr": int(p["N_sr"]), "E_sr": "%.4g" % p["E_sr"], "m_sr": "%.4g" % p["m_sr"],
+        "wall_s": "%.0f" % wall_run, "collide_version": version}])
+    for big in (frag,):
+        os.remove(big)
 
 
 def cmd_run(a):
@@ -65,25 +94,14 @@ def cmd_run(a):
             subprocess.run([b("collide"), "--quiet", "--resume", "--force", start, "-o", final,
                             "--set", "run.t_end=%g" % t_end, "--set", "run.log_interval=5"], check=True, stderr=log)
     wall = time.time() - t0
-    frag, pop = os.path.join(a.work, "fof.h5"), os.path.join(a.work, "pop.h5")
-    subprocess.run([b("fof"), "--quiet", "--force", final, "-o", frag], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    L = dustsph.read_log(final)
-    rows = [{k: "%.6e" % L[d][i] for k, d in LEDGER} for i in range(len(L["time"]))]
-    version = dustsph.collide_version(dustsph.read_provenance(final))
-    wall_run = float(dustsph.read_run(final)["wall_seconds"])
-    p = dustsph.read_attrs(pop)
-    m_tot = p["m1"] + p["m2"] + p["m_pw"] + p["m_sr"]
-    write_csv(os.path.join(a.work, "ledger.csv"), rows)
-    write_csv(os.path.join(a.work, "outcome.csv"), [{
-        "label": a.label, "resolution": a.res, "phi_sigma": "%g" % a.sigma, "v0": "%g" % a.v,
-        "t_end": "%g" % t_end, "m1_over_mtot": "%.4f" % (p["m1"] / m_tot), "N_pw": int(p["N_pw"]),
-        "N_sr": int(p["N_sr"]), "E_sr": "%.4g" % p["E_sr"], "m_sr": "%.4g" % p["m_sr"],
-        "wall_s": "%.0f" % wall_run, "collide_version": version}])
-    for big in (frag,):
-        os.remove(big)
+    digest(a, final, t_end)
     print("energy: %s %s sigma=%g v=%g done (%.0f s)" % (a.label, a.res, a.sigma, a.v, wall), file=sys.stderr)
+
+
+def cmd_adopt(a):
+    os.makedirs(a.work, exist_ok=True)
+    digest(a, a.final, float(dustsph.read_run(a.final)["time"]))
+    print("energy: %s %s sigma=%g v=%g adopted from %s" % (a.label, a.res, a.sigma, a.v, a.final), file=sys.stderr)
 
 
 def at_time(rows, t):
@@ -175,6 +193,14 @@ def main():
     r.add_argument("--work", required=True)
     r.add_argument("--label", required=True)
     r.add_argument("--set", action="append", default=[])
+    d = sub.add_parser("adopt")
+    d.add_argument("--bin", required=True)
+    d.add_argument("--final", required=True)
+    d.add_argument("--res", choices=sorted(RES), required=True)
+    d.add_argument("--sigma", type=float, default=0.0)
+    d.add_argument("--v", type=float, required=True)
+    d.add_argument("--work", required=True)
+    d.add_argument("--label", required=True)
     p = sub.add_parser("report")
     p.add_argument("--digests", required=True)
     p.add_argument("--out", required=True)
@@ -182,7 +208,7 @@ def main():
     p.add_argument("--head", default="")
     p.add_argument("--notes", default="")
     a = ap.parse_args()
-    cmd_run(a) if a.cmd == "run" else cmd_report(a)
+    {"run": cmd_run, "adopt": cmd_adopt, "report": cmd_report}[a.cmd](a)
 
 
 if __name__ == "__main__":

@@ -94,3 +94,28 @@ print(f"consistent {np.abs(c['energy_error'][:]).max():.2e}, default {d['energy_
 PY
   assert_success
 }
+
+@test "ledger: energy.py adopt digests a run made elsewhere, its ledger row for row and its outcome" {
+  # The energy page takes the ledger of an outcome run (an hour long at dx
+  # 2.0 mm) from its output rather than running it again.
+  mkgrid --quiet --config "$SCENES/small.toml" --set target.radius=0.03 --set projectile.radius=0.02 \
+    --set projectile.velocity=12.5 -o in.h5
+  run collide in.h5 -o final.h5 --quiet --set run.t_end=0.006
+  assert_success
+  run $PY "$ROOT/pipelines/energy/energy.py" adopt --bin "$ROOT/bin" --final final.h5 --res fine --v 12.5 \
+    --label default --work w
+  assert_success
+  run $PY - <<'PY'
+import csv, h5py, numpy as np
+L = h5py.File("final.h5")["log"]
+rows = list(csv.DictReader(open("w/ledger.csv")))
+assert len(rows) == len(L["time"]) > 5, (len(rows), len(L["time"]))
+for col, key in (("time", "time"), ("W_shear", "work_plastic_shear"), ("error", "energy_error")):
+    got = np.array([float(r[col]) for r in rows])
+    assert np.allclose(got, L[key][:], rtol=1e-6, atol=1e-12 * abs(L["kinetic_energy"][0])), col
+o = list(csv.DictReader(open("w/outcome.csv")))[0]
+assert (o["resolution"], o["v0"], o["label"]) == ("fine", "12.5", "default"), o
+assert abs(float(o["t_end"]) - 0.006) < 1e-9 and 0 < float(o["m1_over_mtot"]) <= 1, o
+PY
+  assert_success
+}
