@@ -39,14 +39,12 @@ th_set_mmbdt0.15   := $(th_set_mmbalsara) $(th_set_dt0.15)
 th_set_mmbdt0.075  := $(th_set_mmbalsara) $(th_set_dt0.075)
 EN_DT := $(foreach s,0 0.05,quarter_s$(s)_dt0.15_v16 quarter_s$(s)_dt0.075_v16 quarter_s$(s)_mmbdt0.15_v14 quarter_s$(s)_mmbdt0.075_v14)
 # The residual against the resolution: the default, homogeneous, at 11 m/s
-# to 0.3 s at quarter and half resolution; finer than the paper's (dx 2.0
-# mm) the ledger of the fine threshold row's 11 m/s run (outcome.mk, an hour
-# on two cores), adopted rather than run again. The paper's resolution has
-# the case full_s0_default_v11 (about 20 minutes on two cores), not in the
-# sweep until it is run.
+# to 0.3 s at quarter and half resolution; at the paper's resolution and
+# finer (dx 2.0 mm) the ledgers of the outcome runs at 11 m/s of the full and
+# fine threshold rows (outcome.mk; half an hour and an hour on two cores),
+# adopted rather than run again (EN_ADOPT below).
 EN_RESLADDER := quarter_s0_default_v11 half_s0_default_v11
 en_args_half_s0_default_v11 := --t-end 0.3
-en_args_full_s0_default_v11 := --t-end 0.3
 EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 half_s0.05_group_v19 $(EN_QUARTER) \
              $(EN_HALF_MM) $(EN_DT) $(EN_RESLADDER)
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
@@ -62,7 +60,7 @@ $(EN_DOC)/$(1)/ledger.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)
 	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
 	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv
 endef
-$(foreach c,$(EN_CASES) full_s0_default_v11,$(eval $(call EN_RUN,$(c))))
+$(foreach c,$(EN_CASES),$(eval $(call EN_RUN,$(c))))
 # EN_ADOPT(case, outcome run): the ledger of an outcome run (outcome.mk).
 define EN_ADOPT
 $(EN_DOC)/$(1)/ledger.csv: $(OUT_DIR)/$(2)/outcome.csv $(ROOT)/pipelines/energy/energy.py
@@ -73,8 +71,8 @@ $(EN_DOC)/$(1)/ledger.csv: $(OUT_DIR)/$(2)/outcome.csv $(ROOT)/pipelines/energy/
 	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
 	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv
 endef
-$(eval $(call EN_ADOPT,fine_s0_default_v11,fine_v11_default))
-EN_LEDGERS += $(EN_DOC)/fine_s0_default_v11/ledger.csv
+$(foreach r,full fine,$(eval $(call EN_ADOPT,$(r)_s0_default_v11,$(r)_v11_default)))
+EN_LEDGERS += $(EN_DOC)/full_s0_default_v11/ledger.csv $(EN_DOC)/fine_s0_default_v11/ledger.csv
 
 .PHONY: energy energy-report
 energy: $(EN_LEDGERS)
