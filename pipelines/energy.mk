@@ -71,7 +71,10 @@ $(EN_DOC)/$(1)/ledger.csv: $(OUT_DIR)/$(2)/outcome.csv $(ROOT)/pipelines/energy/
 	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
 	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv
 endef
-$(foreach r,full fine,$(eval $(call EN_ADOPT,$(r)_s0_default_v11,$(r)_v11_default)))
+# (At full resolution the 11 m/s run is the lagged row's: the default's
+# switch is the lagged one since d2aab28, the same bits.)
+$(eval $(call EN_ADOPT,full_s0_default_v11,full_v11_lagged))
+$(eval $(call EN_ADOPT,fine_s0_default_v11,fine_v11_default))
 EN_LEDGERS += $(EN_DOC)/full_s0_default_v11/ledger.csv $(EN_DOC)/fine_s0_default_v11/ledger.csv
 
 .PHONY: energy energy-report

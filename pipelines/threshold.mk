@@ -169,8 +169,11 @@ TH_FULL_V ?= 10 12.5
 # variant lfbalsara (quarter, half). The committed default rows stay the
 # pass's until they are rerun.
 TH_FULL_VARIANTS := default lagged
+# The lagged row (today's default's physics) has a run at 11 m/s as well.
+th_full_v_lagged := 10 11 12.5
+th_full_v = $(or $(th_full_v_$(1)),$(TH_FULL_V))
 threshold: $(DOCS)/outcome/threshold.csv $(DOCS)/outcome/threshold_candidates.csv $(DOCS)/outcome/threshold_runs.csv \
-           $(DOCS)/outcome/threshold.md $(foreach v,$(TH_FULL_V),$(foreach s,$(TH_FULL_VARIANTS),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
+           $(DOCS)/outcome/threshold.md $(foreach s,$(TH_FULL_VARIANTS),$(foreach v,$(call th_full_v,$(s)),$(DOCS)/outcome/full_v$(v)_$(s)_census.csv \
            $(DOCS)/outcome/full_v$(v)_$(s)_fragments.csv))
 
 # th_row_words(name): res, sig and var of a row's folder name
@@ -207,7 +210,7 @@ $(TH_DIR)/$(1)_s0_$(2)/threshold.csv: $(ROOT)/pipelines/threshold/threshold-row.
 	$(PY) $(ROOT)/pipelines/threshold/threshold-row.py --res $(1) --sigma 0 --label $(2) --work $$(@D) \
 	  $(foreach v,$(3),$(v)=$(OUT_DIR)/$(1)_v$(v)_$(2))
 endef
-$(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_BRACKET_ROW,full,$(s),$(TH_FULL_V))))
+$(foreach s,$(TH_FULL_VARIANTS),$(eval $(call TH_BRACKET_ROW,full,$(s),$(call th_full_v,$(s)))))
 $(eval $(call TH_BRACKET_ROW,fine,default,$(FINE_V)))
 # TH_COMMITTED_RUNS(res): what is committed of each such run, its census at
 # every snapshot and the catalogue of its largest fragments at the end; and
