@@ -99,6 +99,8 @@ def cmd_run(a):
 
 
 def cmd_adopt(a):
+    if not os.path.isfile(a.final):
+        sys.exit("energy.py adopt: error: no run output %s" % a.final)
     os.makedirs(a.work, exist_ok=True)
     digest(a, a.final, float(dustsph.read_run(a.final)["time"]))
     print("energy: %s %s sigma=%g v=%g adopted from %s" % (a.label, a.res, a.sigma, a.v, a.final), file=sys.stderr)

@@ -118,4 +118,10 @@ assert (o["resolution"], o["v0"], o["label"]) == ("fine", "12.5", "default"), o
 assert abs(float(o["t_end"]) - 0.006) < 1e-9 and 0 < float(o["m1_over_mtot"]) <= 1, o
 PY
   assert_success
+  # a missing run output is an error before any work, and makes no folder
+  run $PY "$ROOT/pipelines/energy/energy.py" adopt --bin "$ROOT/bin" --final missing.h5 --res fine --v 12.5 \
+    --label default --work w2
+  assert_failure
+  assert_output --partial "no run output missing.h5"
+  [ ! -e w2 ]
 }
