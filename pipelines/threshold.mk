@@ -156,7 +156,7 @@ TH_CANDIDATES ?= $(foreach v,default noswitch heun avclassical balsara av0.25 av
                  half_s0_ownweight half_s0.05_ownweight half_s0_mmbalsara half_s0_yieldmodulus half_s0.05_mmbalsara \
                  half_s0.05_yieldmodulus half_s0_group half_s0.02_ownweight half_s0_gradall half_s0.05_gradall \
                  fine_s0_default half_s0_nsgated half_s0_nsyieldmodulus half_s0.05_nsgated half_s0.05_nsyieldmodulus \
-                 half_s0.02_nsgated half_s0_nsownweight half_s0.02_gated half_s0.02_yieldmodulus half_s0.02_gradall half_s0.02_group half_s0.05_group half_s0.02_nsyieldmodulus half_s0.02_nsownweight half_s0.05_nsownweight half_s0.05_nsgradall half_s0_nsgradall
+                 half_s0.02_nsgated half_s0_nsownweight half_s0.02_gated half_s0.02_yieldmodulus half_s0.02_gradall half_s0.02_group half_s0.05_group half_s0.02_nsyieldmodulus half_s0.02_nsownweight half_s0.05_nsownweight half_s0.05_nsgradall half_s0_nsgradall half_s0.02_nsgradall
 
 .PHONY: threshold
 TH_FULL_V ?= 10 12.5
