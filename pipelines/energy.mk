@@ -50,26 +50,25 @@ EN_CASES  ?= half_s0_consistent_v14 half_s0.05_consistent_v14 half_s0_group_v19 
 EN_LEDGERS := $(EN_CASES:%=$(EN_DOC)/%/ledger.csv)
 
 en_word = $(word $(2),$(subst _, ,$(1)))
+# en_case(case): energy.py's arguments of a case <res>_s<phi_sigma>_<variant>_v<speed>;
+# en_commit(case): its digest copied into docs/.
+en_case = --res $(call en_word,$(1),1) --sigma $(patsubst s%,%,$(call en_word,$(1),2)) \
+  --v $(patsubst v%,%,$(call en_word,$(1),4)) --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1)
+en_commit = mkdir -p $(EN_DOC)/$(1) && cp $(EN_DIR)/$(1)/outcome.csv $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/
 define EN_RUN
 $(EN_DOC)/$(1)/ledger.csv: $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/collide $(BIN)/fof $(BIN)/fourpop $(ROOT)/pipelines/energy/energy.py
 	$(call as_job,$(EN_DIR)/$(1),$(LAUNCH) $(PY) $(ROOT)/pipelines/energy/energy.py run --bin $(BIN) --scene scenes/paper.toml \
-	  --res $(call en_word,$(1),1) --sigma $(patsubst s%,%,$(call en_word,$(1),2)) \
-	  --v $(patsubst v%,%,$(call en_word,$(1),4)) --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1) \
+	  $(call en_case,$(1)) \
 	  $(th_set_$(call en_word,$(1),3)) $(en_args_$(1)))
-	@mkdir -p $(EN_DOC)/$(1)
-	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
-	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv
+	$(call en_commit,$(1))
 endef
 $(foreach c,$(EN_CASES),$(eval $(call EN_RUN,$(c))))
 # EN_ADOPT(case, outcome run): the ledger of an outcome run (outcome.mk).
 define EN_ADOPT
 $(EN_DOC)/$(1)/ledger.csv: $(OUT_DIR)/$(2)/outcome.csv $(ROOT)/pipelines/energy/energy.py
 	$(PY) $(ROOT)/pipelines/energy/energy.py adopt --bin $(BIN) --final $(OUT_DIR)/$(2)/final.h5 \
-	  --res $(call en_word,$(1),1) --sigma $(patsubst s%,%,$(call en_word,$(1),2)) \
-	  --v $(patsubst v%,%,$(call en_word,$(1),4)) --label $(call en_word,$(1),3) --work $(EN_DIR)/$(1)
-	@mkdir -p $(EN_DOC)/$(1)
-	cp $(EN_DIR)/$(1)/outcome.csv $(EN_DOC)/$(1)/outcome.csv
-	cp $(EN_DIR)/$(1)/ledger.csv $(EN_DOC)/$(1)/ledger.csv
+	  $(call en_case,$(1))
+	$(call en_commit,$(1))
 endef
 # (At full resolution the 11 m/s run is the lagged row's: the default's
 # switch is the lagged one since d2aab28, the same bits.)
