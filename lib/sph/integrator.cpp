@@ -110,9 +110,28 @@ double serial_sum_where(const std::vector<double>& v, const std::vector<std::uin
 }
 }  // namespace
 
-void Integrator::book_step(double viscous_work, double art_stress_work) {
+void Integrator::kinetic_power(const Particles& p, Rates& k) const {
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a)
+    k.power_kinetic[a] =
+        p.mass[a] * (p.vel[0][a] * k.dvel[0][a] + p.vel[1][a] * k.dvel[1][a] + p.vel[2][a] * k.dvel[2][a]);
+}
+
+// `kinetic_work` is the step's quadrature of sum_a m_a v_a . dv_a/dt; with
+// the pressure's and the deviatoric stress's works (step_ledger_, before the
+// commit turns them into what the plastic flow took) and the viscosity's and
+// artificial stress's, their sum is the energy the semi-discrete equations
+// created in the step (0 for equations that conserve it, docs/collide.md).
+double Integrator::semi_discrete_energy(double viscous_work, double art_stress_work, double kinetic_work) const {
+  return kinetic_work + viscous_work + art_stress_work + serial_sum(step_ledger_.pressure_work) +
+         serial_sum(step_ledger_.shear_work);
+}
+
+void Integrator::book_step(double viscous_work, double art_stress_work, double discretisation) {
   ledger_.work_viscosity += viscous_work;
   ledger_.work_art_stress += art_stress_work;
+  ledger_.energy_discretisation += discretisation;
   ledger_.work_compaction += serial_sum_where(step_ledger_.pressure_work, step_ledger_.regime, Regime::Compaction);
   ledger_.work_tension += serial_sum_where(step_ledger_.pressure_work, step_ledger_.regime, Regime::Tension);
   ledger_.work_shear += serial_sum(step_ledger_.shear_work);
@@ -145,6 +164,7 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
   t0 = omp_get_wtime();
   solver_->rates(p, grid_, k);
   freeze_kinematic(p, k);
+  kinetic_power(p, k);
   r.seconds_rates += seconds_since(t0);
   r.interactions += k.interactions;
   ++r.evaluations;
@@ -169,6 +189,7 @@ std::vector<CarriedArray<V>> carried_arrays(R& k, bool xsph, bool lagged_switch,
   out.push_back({"power_pressure", "W", &k.power_pressure});
   out.push_back({"power_viscous", "W", &k.power_viscous});
   out.push_back({"power_shear", "W", &k.power_shear});
+  out.push_back({"power_kinetic", "W", &k.power_kinetic});
   out.push_back({"stress_scale", "1", &k.stress_scale});
   if (art_stress) out.push_back({"power_art_stress", "W", &k.power_art_stress});
   if (lagged_switch) out.push_back({"av_switch", "1", &k.av_switch});
@@ -234,6 +255,7 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   // current order, as this step's start.)
   if (!ledger_started_ || step_ledger_.bulk_before.size() != n) solver_->begin_ledger(p, step_ledger_);
   double viscous_power = serial_sum(k1_.power_viscous), art_power = serial_sum(k1_.power_art_stress);
+  double kinetic_power = serial_sum(k1_.power_kinetic);
   // Kick to the half step, drift, and predict y_n + dt k_n for the rates.
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
@@ -273,9 +295,11 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   }
   viscous_power += serial_sum(k1_.power_viscous);
   art_power += serial_sum(k1_.power_art_stress);
+  kinetic_power += serial_sum(k1_.power_kinetic);
+  const double discretisation = semi_discrete_energy(half * viscous_power, half * art_power, half * kinetic_power);
   r.yielded = solver_->commit(p, &step_ledger_);
   ledger_started_ = true;
-  book_step(half * viscous_power, half * art_power);
+  book_step(half * viscous_power, half * art_power, discretisation);
   carried_ = true;
   r.seconds_update += seconds_since(t0);
   return r;
@@ -329,9 +353,12 @@ StepResult Integrator::step_heun(Particles& p, double dt_limit) {
     step_ledger_.shear_work[a] = half * (k1_.power_shear[a] + k2_.power_shear[a]);
     step_ledger_.shear_limited[a] = k1_.stress_scale[a] < 1.0 || k2_.stress_scale[a] < 1.0;
   }
+  const double viscous_work = half * (serial_sum(k1_.power_viscous) + serial_sum(k2_.power_viscous));
+  const double art_work = half * (serial_sum(k1_.power_art_stress) + serial_sum(k2_.power_art_stress));
+  const double discretisation = semi_discrete_energy(
+      viscous_work, art_work, half * (serial_sum(k1_.power_kinetic) + serial_sum(k2_.power_kinetic)));
   r.yielded = solver_->commit(p, &step_ledger_);
-  book_step(half * (serial_sum(k1_.power_viscous) + serial_sum(k2_.power_viscous)),
-            half * (serial_sum(k1_.power_art_stress) + serial_sum(k2_.power_art_stress)));
+  book_step(viscous_work, art_work, discretisation);
   r.seconds_update += seconds_since(t0);
   return r;
 }

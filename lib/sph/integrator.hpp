@@ -62,6 +62,13 @@ struct EnergyLedger {
   double work_compaction = 0, work_tension = 0, work_shear = 0;
   double work_modulus = 0;
   double work_art_stress = 0;  // of the artificial stress (Gray et al. 2001), where a scene has it
+  // The energy that the semi-discrete equations create (< 0: destroy), the
+  // time integral of sum_a [m_a v_a . dv_a/dt + (the powers of pressure,
+  // deviatoric stress, viscosity and artificial stress)] over each
+  // evaluation's own state, by the same trapezoidal rule. It is the
+  // discretisation's share of energy_residual (docs/collide.md, "The
+  // discretisation's share"), not a work: total() leaves it out.
+  double energy_discretisation = 0;
   double plastic() const { return work_compaction + work_tension + work_shear; }
   double total() const { return work_viscosity + plastic() + work_modulus + work_art_stress; }
 };
@@ -102,12 +109,15 @@ class Integrator {
   StepResult step_leapfrog(Particles& p, double dt_limit);
   double choose_dt(const Particles& p, const Rates& k, double dt_limit) const;
   void freeze_kinematic(const Particles& p, Rates& k) const;
+  // Rates::power_kinetic of the evaluation, with the velocities it saw.
+  void kinetic_power(const Particles& p, Rates& k) const;
   // Bins the particles (re-sorting them, and the half-step state, when
   // `sort`) and evaluates the rates.
   void stage(Particles& p, Rates& k, bool sort, StepResult& r);
   void permute_half_step(const std::vector<std::uint32_t>& order);
   // Books the step's viscous work and the commit's plastic dissipation.
-  void book_step(double viscous_work, double art_stress_work);
+  double semi_discrete_energy(double viscous_work, double art_stress_work, double kinetic_work) const;
+  void book_step(double viscous_work, double art_stress_work, double discretisation);
   bool art_stress() const { return solver_->params().art_eps > 0; }
   std::unique_ptr<Solver> solver_;
   IntegratorParams ip_;

@@ -103,6 +103,7 @@ LogRow Simulation::diagnostics(const StepResult& r) const {
                                        : state_.log.front().kinetic_energy + state_.log.front().elastic_energy;
   row.energy_residual = row.kinetic_energy + row.elastic_energy + row.work.total() - e0;
   row.energy_error = e0 > 0 ? row.energy_residual / e0 : 0.0;
+  row.energy_error_integration = e0 > 0 ? (row.energy_residual - row.work.energy_discretisation) / e0 : 0.0;
   return row;
 }
 
@@ -306,6 +307,8 @@ const LedgerColumn kLedgerColumns[] = {
     {"work_artificial_stress", "J", nullptr, &EnergyLedger::work_art_stress},
     {"energy_residual", "J", &LogRow::energy_residual, nullptr},
     {"energy_error", "1", &LogRow::energy_error, nullptr},
+    {"energy_discretisation", "J", nullptr, &EnergyLedger::energy_discretisation},
+    {"energy_error_integration", "1", &LogRow::energy_error_integration, nullptr},
 };
 
 template <class Row, class T, std::size_t N>

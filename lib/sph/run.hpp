@@ -41,10 +41,13 @@ struct LogRow {
   // works since t = 0, and what they leave unaccounted,
   //   residual = E_kin + E_el + W_visc + W_compaction + W_tension + W_shear
   //              + W_modulus - (E_kin + E_el)(t = 0)   [J],
-  // and as a fraction of the initial (E_kin + E_el) (0 when that is 0).
+  // and as a fraction of the initial (E_kin + E_el) (0 when that is 0);
+  // energy_error_integration is the same fraction of the residual less the
+  // energy the semi-discrete equations created (work.energy_discretisation):
+  // the time integration's share.
   double elastic_energy = 0;
   EnergyLedger work;
-  double energy_residual = 0, energy_error = 0;
+  double energy_residual = 0, energy_error = 0, energy_error_integration = 0;
 };
 
 // One fragment census (fof with the linking length on the current state).

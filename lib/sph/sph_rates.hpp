@@ -127,6 +127,10 @@ struct Rates {
   //   -(m_a/2) sum_b m_b f_ab^n (R_a + R_b) : (v_ab (x) grad W_ab),
   // the rate at which it takes kinetic energy out (empty without it).
   std::vector<double> power_pressure, power_viscous, power_shear, stress_scale, power_art_stress;
+  // The rate of the particle's kinetic energy, m_a v_a . dv_a/dt [W], with
+  // the velocity this evaluation saw (set by the integrator after the
+  // rates): the semi-discrete equations' side of the ledger's balance.
+  std::vector<double> power_kinetic;
   std::size_t interactions = 0;             // pairs evaluated (a, b), b != a (not the zero pair (a, a))
   void resize(std::size_t n, bool xsph) {
     for (auto& c : dvel) c.resize(n);
@@ -138,6 +142,7 @@ struct Rates {
     power_viscous.resize(n);
     power_shear.resize(n);
     stress_scale.resize(n);
+    power_kinetic.resize(n);
   }
   void resize_art_stress(std::size_t n) { power_art_stress.resize(n); }
   void clear_art_stress() {

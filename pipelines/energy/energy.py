@@ -20,7 +20,10 @@
 
 The ledger's terms (J): E_kin, E_el, W_visc, W_comp, W_tens, W_shear (the
 von Mises limiter), W_g (the state-dependent shear modulus at fixed S) and
-the residual; energy_error = residual / E_kin(0).
+the residual; energy_error = residual / E_kin(0). Where collide books it
+(since the ledger has energy_discretisation), the residual's split: E_disc,
+the energy the semi-discrete equations create (the discretisation's share),
+and error_int = (residual - E_disc) / E_kin(0), the time integration's.
 """
 import argparse
 import glob
@@ -42,6 +45,8 @@ LEDGER = [("time", "time"), ("E_kin", "kinetic_energy"), ("E_el", "elastic_energ
           ("W_visc", "work_viscosity"), ("W_comp", "work_plastic_compaction"),
           ("W_tens", "work_plastic_tension"), ("W_shear", "work_plastic_shear"),
           ("W_g", "work_shear_modulus"), ("residual", "energy_residual"), ("error", "energy_error")]
+# The residual's split, in the logs of collide since it books energy_discretisation.
+SPLIT = [("E_disc", "energy_discretisation"), ("error_int", "energy_error_integration")]
 CENSUS = [0.01, 0.02, 0.05, 0.1]
 
 
@@ -53,7 +58,8 @@ def digest(a, final, t_end):
     subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     L = dustsph.read_log(final)
-    rows = [{k: "%.6e" % L[d][i] for k, d in LEDGER} for i in range(len(L["time"]))]
+    columns = LEDGER + [c for c in SPLIT if c[1] in L]
+    rows = [{k: "%.6e" % L[d][i] for k, d in columns} for i in range(len(L["time"]))]
     version = dustsph.collide_version(dustsph.read_provenance(final))
     wall_run = float(dustsph.read_run(final)["wall_seconds"])
     p = dustsph.read_attrs(pop)
@@ -155,9 +161,13 @@ def cmd_report(a):
             o["E_sr"], o["collide_version"], o["wall_s"]))
     out.append("\n## Where the impact energy went\n\nEach run's ledger at the census times, in % of "
                "E_kin(0) (docs/collide.md, \"The energy ledger\"); W_g is the energy that the shear "
-               "modulus mu = K(phi)/2 takes at fixed S, the residual what the numerics leave unaccounted.\n\n"
-               "| run | t [s] | E_kin | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual |\n"
-               "|---|---|---|---|---|---|---|---|---|---|\n")
+               "modulus mu = K(phi)/2 takes at fixed S, the residual what the numerics leave unaccounted, "
+               "split (where the run's collide books it) into the energy the semi-discrete equations "
+               "create (discretisation) and the rest (time integration); - where a run's collide "
+               "predates the split.\n\n"
+               "| run | t [s] | E_kin | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual "
+               "| discretisation | time integration |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     for name, (o, rows) in ledgers.items():
         e0 = float(rows[0]["E_kin"])
         t_last = float(rows[-1]["time"])
@@ -166,6 +176,10 @@ def cmd_report(a):
             vals = ["%.1f" % (100 * float(r[k]) / e0) for k in
                     ("E_kin", "E_el", "W_visc", "W_comp", "W_tens", "W_shear", "W_g", "error")]
             vals[-1] = "%.2f" % (100 * float(r["error"]))
+            if "E_disc" in r:
+                vals += ["%.2f" % (100 * float(r["E_disc"]) / e0), "%.2f" % (100 * float(r["error_int"]))]
+            else:
+                vals += ["-", "-"]
             out.append("| %s | %.3g | %s |\n" % (name, float(r["time"]), " | ".join(vals)))
         fig = os.path.join(a.figures, "energy_%s.png" % name)
         figure("%s: %s, phi_sigma %s, %s m/s" % (name, o["label"], o["phi_sigma"], o["v0"]), rows, fig)

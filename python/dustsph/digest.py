@@ -28,7 +28,8 @@ from . import files
 
 FORMAT, FORMAT_VERSION = "dustsph-run-digest", 3
 LEDGER = ("kinetic_energy", "elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
-          "work_plastic_shear", "work_shear_modulus", "work_artificial_stress", "energy_residual", "energy_error")
+          "work_plastic_shear", "work_shear_modulus", "work_artificial_stress", "energy_residual", "energy_error",
+          "energy_discretisation", "energy_error_integration")
 PHI_EDGES = np.linspace(0.0, 1.0, 2001)  # bins of 5e-4
 VIEW_PIXELS = 320
 

@@ -65,7 +65,7 @@ PY
 import h5py, numpy as np
 a, b = h5py.File("whole.h5")["log"], h5py.File("part.h5")["log"]
 for k in ("elastic_energy", "work_viscosity", "work_plastic_compaction", "work_plastic_tension",
-          "work_plastic_shear", "work_shear_modulus", "energy_residual"):
+          "work_plastic_shear", "work_shear_modulus", "energy_residual", "energy_discretisation"):
     assert np.array_equal(a[k][-1:], b[k][-1:]), k
 assert a["work_plastic_compaction"][-1] > 0 and a["work_plastic_shear"][-1] > 0 and a["work_viscosity"][-1] > 0
 PY
@@ -90,7 +90,18 @@ for k in ("work_plastic_compaction", "work_plastic_tension", "work_plastic_shear
     assert c[k][-1] > 0.001 * c["kinetic_energy"][0], k
 assert np.abs(c["energy_error"][:]).max() <= 1e-3, np.abs(c["energy_error"][:]).max()
 assert abs(d["energy_error"][-1]) > 1e-2, d["energy_error"][-1]
-print(f"consistent {np.abs(c['energy_error'][:]).max():.2e}, default {d['energy_error'][-1]:.2e}")
+# The default's residual is the semi-discrete equations' (energy_discretisation):
+# less it, the time integration's share closes to 1e-3 as the consistent one's;
+# the consistent equations create no energy (to rounding).
+e0 = d["kinetic_energy"][0] + d["elastic_energy"][0]
+assert d["energy_discretisation"].attrs["units"] == "J" and d["energy_error_integration"].attrs["units"] == "1"
+assert np.abs(d["energy_error_integration"][:]).max() <= 1e-3, np.abs(d["energy_error_integration"][:]).max()
+assert d["energy_discretisation"][-1] > 0.9 * d["energy_residual"][-1] > 0, d["energy_discretisation"][-1]
+assert np.allclose(d["energy_error"][:] - d["energy_discretisation"][:] / e0, d["energy_error_integration"][:],
+                   rtol=0, atol=1e-12)
+assert np.abs(c["energy_discretisation"][:]).max() <= 1e-12 * e0, np.abs(c["energy_discretisation"][:]).max()
+print(f"consistent {np.abs(c['energy_error'][:]).max():.2e}, default {d['energy_error'][-1]:.2e}"
+      f" (discretisation {d['energy_discretisation'][-1] / e0:.2e})")
 PY
   assert_success
 }
@@ -110,7 +121,8 @@ import csv, h5py, numpy as np
 L = h5py.File("final.h5")["log"]
 rows = list(csv.DictReader(open("w/ledger.csv")))
 assert len(rows) == len(L["time"]) > 5, (len(rows), len(L["time"]))
-for col, key in (("time", "time"), ("W_shear", "work_plastic_shear"), ("error", "energy_error")):
+for col, key in (("time", "time"), ("W_shear", "work_plastic_shear"), ("error", "energy_error"),
+                 ("E_disc", "energy_discretisation"), ("error_int", "energy_error_integration")):
     got = np.array([float(r[col]) for r in rows])
     assert np.allclose(got, L[key][:], rtol=1e-6, atol=1e-12 * abs(L["kinetic_energy"][0])), col
 o = list(csv.DictReader(open("w/outcome.csv")))[0]

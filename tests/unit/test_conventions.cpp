@@ -223,3 +223,48 @@ TEST(Conventions, OwnStrainWeightMatchesTheNeighbourWeightAtUniformDensity) {
   EXPECT_NEAR(own.dS[XY][c] / neighbour.dS[XY][c], 1.25, 1e-9);
   EXPECT_NEAR(own.drho[c], neighbour.drho[c], 1e-12 * p.density[c] * 0.2);  // rho |grad v| scale
 }
+
+// The semi-discrete energy balance of one evaluation (docs/collide.md, "The
+// discretisation's share"): the kinetic energy's rate sum_a m_a v_a . dv_a/dt
+// plus the powers the ledger books (pressure, deviatoric stress, viscosity)
+// is 0 to rounding with the momentum equation's weights m_b/rho_a in the
+// continuity and the strain rate, and not 0 with the default's m_b/rho_b
+// where the density is not uniform.
+namespace {
+template <bool MassContinuity>
+double semi_discrete_imbalance(const Particles& p, bool own_weight, double& scale) {
+  ElasticLaw law{1e5, 5e4, kRhoS};
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  StageScratch s;
+  Rates r;
+  SphParams sp = params();
+  sp.own_strain_weight = own_weight;
+  evaluate_rates<ElasticLaw, true, false, false, false, MassContinuity>(p, grid, 2, law, sp, s, r);
+  double sum = 0;
+  scale = 0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    double kin = 0;
+    for (int d = 0; d < 3; ++d) kin += p.mass[a] * p.vel[d][a] * r.dvel[d][a];
+    sum += kin + r.power_pressure[a] + r.power_shear[a] + r.power_viscous[a];
+    scale += std::abs(kin);
+  }
+  return sum;
+}
+}  // namespace
+
+TEST(Ledger, SemiDiscreteBalanceClosesWithTheMomentumWeights) {
+  Particles p = jittered_block(9, 0.3);
+  Rng rng(5);
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    for (int d = 0; d < 3; ++d) p.vel[d][a] = 0.5 * (rng.uniform() - 0.5);
+    p.density[a] *= 1.0 + 0.2 * (rng.uniform() - 0.5);
+    for (int c = 0; c < 6; ++c) p.stress[c][a] = 50.0 * (rng.uniform() - 0.5);
+    p.stress[ZZ][a] = -p.stress[XX][a] - p.stress[YY][a];  // S is traceless
+  }
+  double scale = 0;
+  const double consistent = semi_discrete_imbalance<true>(p, true, scale);
+  EXPECT_LT(std::abs(consistent), 1e-12 * scale) << consistent << " of " << scale;
+  const double own_default = semi_discrete_imbalance<false>(p, false, scale);
+  EXPECT_GT(std::abs(own_default), 1e-3 * scale) << own_default << " of " << scale;
+}
