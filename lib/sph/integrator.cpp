@@ -65,18 +65,38 @@ double Integrator::choose_dt(const Particles& p, const Rates& k, double dt_limit
   return std::min(dt, dt_limit);
 }
 
+bool Integrator::kinematic(const Particles& p, std::size_t a) const {
+  for (int b : ip_.kinematic_bodies)
+    if (p.body[a] == b) return true;
+  return false;
+}
+
+// A kinematic particle keeps its state; its power_kinetic (set before) takes
+// the whole of its semi-discrete balance, the kinetic and stored energy
+// that its equations would have gained, so that the sums over all particles
+// stay those of the semi-discrete equations, and the kinematic particles'
+// share is the work the others did on them (book_step).
 void Integrator::freeze_kinematic(const Particles& p, Rates& k) const {
   if (ip_.kinematic_bodies.empty()) return;
   const std::size_t n = p.size();
+  const bool art = k.power_art_stress.size() == n;
   for (std::size_t a = 0; a < n; ++a) {
-    bool kinematic = false;
-    for (int b : ip_.kinematic_bodies) kinematic |= p.body[a] == b;
-    if (!kinematic) continue;
+    if (!kinematic(p, a)) continue;
     for (int d = 0; d < 3; ++d) k.dvel[d][a] = 0;
     k.drho[a] = 0;
     for (int c = 0; c < 6; ++c) k.dS[c][a] = 0;
+    k.power_kinetic[a] += k.power_pressure[a] + k.power_viscous[a] + k.power_shear[a] + (art ? k.power_art_stress[a] : 0.0);
     k.power_pressure[a] = 0, k.power_viscous[a] = 0, k.power_shear[a] = 0;
+    if (art) k.power_art_stress[a] = 0;
   }
+}
+
+double Integrator::kinematic_power(const Particles& p, const Rates& k) const {
+  if (ip_.kinematic_bodies.empty()) return 0.0;
+  double s = 0;  // serial: the same bits for any number of threads
+  for (std::size_t a = 0; a < p.size(); ++a)
+    if (kinematic(p, a)) s += k.power_kinetic[a];
+  return s;
 }
 
 namespace {
@@ -128,7 +148,9 @@ double Integrator::semi_discrete_energy(double viscous_work, double art_stress_w
          serial_sum(step_ledger_.shear_work);
 }
 
-void Integrator::book_step(double viscous_work, double art_stress_work, double discretisation) {
+void Integrator::book_step(double viscous_work, double art_stress_work, double discretisation,
+                           double kinematic_work) {
+  ledger_.work_kinematic -= kinematic_work;  // what the others did on them, the kinematic bodies did on the others
   ledger_.work_viscosity += viscous_work;
   ledger_.work_art_stress += art_stress_work;
   ledger_.energy_discretisation += discretisation;
@@ -163,8 +185,8 @@ void Integrator::stage(Particles& p, Rates& k, bool sort, StepResult& r) {
   r.seconds_search += seconds_since(t0);
   t0 = omp_get_wtime();
   solver_->rates(p, grid_, k);
-  freeze_kinematic(p, k);
   kinetic_power(p, k);
+  freeze_kinematic(p, k);
   r.seconds_rates += seconds_since(t0);
   r.interactions += k.interactions;
   ++r.evaluations;
@@ -255,7 +277,7 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   // current order, as this step's start.)
   if (!ledger_started_ || step_ledger_.bulk_before.size() != n) solver_->begin_ledger(p, step_ledger_);
   double viscous_power = serial_sum(k1_.power_viscous), art_power = serial_sum(k1_.power_art_stress);
-  double kinetic_power = serial_sum(k1_.power_kinetic);
+  double kinetic_power = serial_sum(k1_.power_kinetic), kinematic = kinematic_power(p, k1_);
   // Kick to the half step, drift, and predict y_n + dt k_n for the rates.
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
@@ -296,10 +318,11 @@ StepResult Integrator::step_leapfrog(Particles& p, double dt_limit) {
   viscous_power += serial_sum(k1_.power_viscous);
   art_power += serial_sum(k1_.power_art_stress);
   kinetic_power += serial_sum(k1_.power_kinetic);
+  kinematic += kinematic_power(p, k1_);
   const double discretisation = semi_discrete_energy(half * viscous_power, half * art_power, half * kinetic_power);
   r.yielded = solver_->commit(p, &step_ledger_);
   ledger_started_ = true;
-  book_step(half * viscous_power, half * art_power, discretisation);
+  book_step(half * viscous_power, half * art_power, discretisation, half * kinematic);
   carried_ = true;
   r.seconds_update += seconds_since(t0);
   return r;
@@ -358,7 +381,7 @@ StepResult Integrator::step_heun(Particles& p, double dt_limit) {
   const double discretisation = semi_discrete_energy(
       viscous_work, art_work, half * (serial_sum(k1_.power_kinetic) + serial_sum(k2_.power_kinetic)));
   r.yielded = solver_->commit(p, &step_ledger_);
-  book_step(viscous_work, art_work, discretisation);
+  book_step(viscous_work, art_work, discretisation, half * (kinematic_power(p, k1_) + kinematic_power(p, k2_)));
   r.seconds_update += seconds_since(t0);
   return r;
 }

@@ -69,8 +69,13 @@ struct EnergyLedger {
   // discretisation's share of energy_residual (docs/collide.md, "The
   // discretisation's share"), not a work: total() leaves it out.
   double energy_discretisation = 0;
+  // The work the kinematic bodies (run.kinematic_bodies, a piston) did on
+  // the others: minus the semi-discrete energy their frozen equations would
+  // have gained (0 in a scene without them). It enters the balance as the
+  // energy put in: total() subtracts it.
+  double work_kinematic = 0;
   double plastic() const { return work_compaction + work_tension + work_shear; }
-  double total() const { return work_viscosity + plastic() + work_modulus + work_art_stress; }
+  double total() const { return work_viscosity + plastic() + work_modulus + work_art_stress - work_kinematic; }
 };
 
 // One array of the rates the leapfrog carries between steps.
@@ -111,13 +116,16 @@ class Integrator {
   void freeze_kinematic(const Particles& p, Rates& k) const;
   // Rates::power_kinetic of the evaluation, with the velocities it saw.
   void kinetic_power(const Particles& p, Rates& k) const;
+  bool kinematic(const Particles& p, std::size_t a) const;  // of a run.kinematic_bodies body
+  // The sum of power_kinetic over the kinematic particles (0 without any).
+  double kinematic_power(const Particles& p, const Rates& k) const;
   // Bins the particles (re-sorting them, and the half-step state, when
   // `sort`) and evaluates the rates.
   void stage(Particles& p, Rates& k, bool sort, StepResult& r);
   void permute_half_step(const std::vector<std::uint32_t>& order);
   // Books the step's viscous work and the commit's plastic dissipation.
   double semi_discrete_energy(double viscous_work, double art_stress_work, double kinetic_work) const;
-  void book_step(double viscous_work, double art_stress_work, double discretisation);
+  void book_step(double viscous_work, double art_stress_work, double discretisation, double kinematic_work);
   bool art_stress() const { return solver_->params().art_eps > 0; }
   std::unique_ptr<Solver> solver_;
   IntegratorParams ip_;

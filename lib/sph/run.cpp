@@ -307,6 +307,7 @@ const LedgerColumn kLedgerColumns[] = {
     {"work_artificial_stress", "J", nullptr, &EnergyLedger::work_art_stress},
     {"energy_residual", "J", &LogRow::energy_residual, nullptr},
     {"energy_error", "1", &LogRow::energy_error, nullptr},
+    {"work_kinematic_bodies", "J", nullptr, &EnergyLedger::work_kinematic},
     {"energy_discretisation", "J", nullptr, &EnergyLedger::energy_discretisation},
     {"energy_error_integration", "1", &LogRow::energy_error_integration, nullptr},
 };

@@ -50,6 +50,19 @@ PY
   echo "$output"
   $PY -c "import sys; n, r = int(sys.argv[1]), float(sys.argv[2]); assert n > 500 and abs(r) <= 0.01, (n, r)" \
     "$(echo "$output" | awk '{print $2}')" "$(echo "$output" | awk '{print $8}')"
+  # The pistons' work on the block is booked (work_kinematic_bodies); with it
+  # and the energy the semi-discrete equations create, the balance closes to
+  # 1e-3 of that work.
+  run $PY - <<'PY'
+import h5py
+L = h5py.File("out.h5")["log"]
+w = L["work_kinematic_bodies"][-1]
+assert w > L["work_plastic_compaction"][-1] > 0, w
+left = L["energy_residual"][-1] - L["energy_discretisation"][-1]
+assert abs(left) <= 1e-3 * w, (left, w)
+print(f"pistons {w:.4f} J, unaccounted {left:.2e} J")
+PY
+  assert_success
 }
 
 @test "ledger: a resumed dust collision carries the same ledger bit for bit" {
