@@ -63,7 +63,7 @@ def velocity_gradient_measures(p):
 
 LEDGER = [("E_el", "elastic_energy"), ("W_visc", "work_viscosity"), ("W_comp", "work_plastic_compaction"),
           ("W_tens", "work_plastic_tension"), ("W_shear", "work_plastic_shear"), ("W_g", "work_shear_modulus")]
-LEDGER_KEYS = tuple(k for _, k in LEDGER) + ("energy_error",)
+LEDGER_KEYS = tuple(k for _, k in LEDGER) + ("energy_error", "energy_discretisation", "energy_error_integration")
 
 
 def snapshot_row(label, path, vol0, log):
@@ -85,6 +85,13 @@ def snapshot_row(label, path, vol0, log):
             row[col] = "%.4g" % np.interp(t, log["time"], log[key])
     if "energy_error" in log:
         row["residual_pct"] = "%.2f" % (100 * np.interp(t, log["time"], log["energy_error"]))
+    # its split, where collide books it: the discretisation's share and the
+    # time integration's, in % of E_kin(0) ("-" for an earlier collide)
+    row["discretisation_pct"], row["integration_pct"] = "-", "-"
+    if "energy_discretisation" in log:
+        e0 = log["kinetic_energy"][0] + log["elastic_energy"][0]
+        row["discretisation_pct"] = "%.2f" % (100 * np.interp(t, log["time"], log["energy_discretisation"]) / e0)
+        row["integration_pct"] = "%.3f" % (100 * np.interp(t, log["time"], log["energy_error_integration"]))
     return row
 
 
@@ -123,11 +130,15 @@ def main():
     if "W_visc" in rows[0]:
         out += ["", "The energy ledger at the same times (collide's step log, docs/collide.md, \"The energy ledger\"), in J: "
                 "the elastic energy, the works of the artificial viscosity, of compaction, tension and the von Mises "
-                "limiter, W_g of the state-dependent shear modulus, and the balance's residual in % of E_kin(0):", "",
-                "| run | t (s) | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual (%) |",
-                "|---|---|---|---|---|---|---|---|---|"]
+                "limiter, W_g of the state-dependent shear modulus, and the balance's residual in % of E_kin(0), "
+                "split into the energy the semi-discrete equations create (the discretisation's share) and the "
+                "time integration's:", "",
+                "| run | t (s) | E_el | W_visc | W_comp | W_tens | W_shear | W_g | residual (%) | discretisation (%) "
+                "| time integration (%) |",
+                "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
-            out.append("| %s |" % " | ".join(r[k] for k in ["run", "time"] + [c for c, _ in LEDGER] + ["residual_pct"]))
+            out.append("| %s |" % " | ".join(r[k] for k in ["run", "time"] + [c for c, _ in LEDGER] +
+                                             ["residual_pct", "discretisation_pct", "integration_pct"]))
     out += ["", "At the end of each run (E_int from collide's log; m1/m_tot from fof and fourpop on the final state):", "",
             "| run | E_int at 0.01 / 0.02 / 0.05 / 0.1 s (J) | E_int at the end (J) | m1/m_tot | N_pw | N_sr | collide |",
             "|---|---|---|---|---|---|---|"]
