@@ -40,7 +40,7 @@ struct LogRow {
   // The energy ledger (docs/collide.md): the elastic energy of the state, the
   // works since t = 0, and what they leave unaccounted,
   //   residual = E_kin + E_el + W_visc + W_compaction + W_tension + W_shear
-  //              + W_modulus - (E_kin + E_el)(t = 0)   [J],
+  //              + W_modulus + W_art_stress - W_kinematic - (E_kin + E_el)(t = 0)   [J],
   // and as a fraction of the initial (E_kin + E_el) (0 when that is 0);
   // energy_error_integration is the same fraction of the residual less the
   // energy the semi-discrete equations created (work.energy_discretisation):

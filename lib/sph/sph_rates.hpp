@@ -129,7 +129,9 @@ struct Rates {
   std::vector<double> power_pressure, power_viscous, power_shear, stress_scale, power_art_stress;
   // The rate of the particle's kinetic energy, m_a v_a . dv_a/dt [W], with
   // the velocity this evaluation saw (set by the integrator after the
-  // rates): the semi-discrete equations' side of the ledger's balance.
+  // rates): the semi-discrete equations' side of the ledger's balance. A
+  // kinematic particle's holds its whole semi-discrete balance instead
+  // (Integrator::freeze_kinematic).
   std::vector<double> power_kinetic;
   std::size_t interactions = 0;             // pairs evaluated (a, b), b != a (not the zero pair (a, a))
   void resize(std::size_t n, bool xsph) {
