@@ -177,7 +177,7 @@ def cmd_report(a):
                     ("E_kin", "E_el", "W_visc", "W_comp", "W_tens", "W_shear", "W_g", "error")]
             vals[-1] = "%.2f" % (100 * float(r["error"]))
             if "E_disc" in r:
-                vals += ["%.2f" % (100 * float(r["E_disc"]) / e0), "%.2f" % (100 * float(r["error_int"]))]
+                vals += ["%.2f" % (100 * float(r["E_disc"]) / e0), "%.3f" % (100 * float(r["error_int"]))]
             else:
                 vals += ["-", "-"]
             out.append("| %s | %.3g | %s |\n" % (name, float(r["time"]), " | ".join(vals)))
