@@ -85,7 +85,8 @@ void Integrator::freeze_kinematic(const Particles& p, Rates& k) const {
     for (int d = 0; d < 3; ++d) k.dvel[d][a] = 0;
     k.drho[a] = 0;
     for (int c = 0; c < 6; ++c) k.dS[c][a] = 0;
-    k.power_kinetic[a] += k.power_pressure[a] + k.power_viscous[a] + k.power_shear[a] + (art ? k.power_art_stress[a] : 0.0);
+    k.power_kinetic[a] +=
+        k.power_pressure[a] + k.power_viscous[a] + k.power_shear[a] + (art ? k.power_art_stress[a] : 0.0);
     k.power_pressure[a] = 0, k.power_viscous[a] = 0, k.power_shear[a] = 0;
     if (art) k.power_art_stress[a] = 0;
   }

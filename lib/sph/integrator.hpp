@@ -123,8 +123,9 @@ class Integrator {
   // `sort`) and evaluates the rates.
   void stage(Particles& p, Rates& k, bool sort, StepResult& r);
   void permute_half_step(const std::vector<std::uint32_t>& order);
-  // Books the step's viscous work and the commit's plastic dissipation.
+  // The energy the semi-discrete equations created in the step (before the commit).
   double semi_discrete_energy(double viscous_work, double art_stress_work, double kinetic_work) const;
+  // Books the step's works, the commit's plastic dissipation and that energy.
   void book_step(double viscous_work, double art_stress_work, double discretisation, double kinematic_work);
   bool art_stress() const { return solver_->params().art_eps > 0; }
   std::unique_ptr<Solver> solver_;
