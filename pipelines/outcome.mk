@@ -45,6 +45,8 @@ var_set_avclassical := --set sph.alpha=0.5 --set sph.beta=0.5
 var_set_avweak      := --set sph.alpha=0.25 --set sph.beta=0.25
 var_set_sqrtlimiter := --set material.yield_limiter=sqrt
 var_set_stageplastic := --set integrator.plastic_update=stage
+# The default with the pair loop in single precision (docs/performance.md).
+var_set_single      := --set sph.pair_precision=single
 # A cubic spline of support 2h with the paper's h is ours with h doubled
 # (7.5 dx, about 1,800 neighbours); the fof linking length follows it. A
 # variant's h replaces the resolution's (a key may be set only once); `=`,

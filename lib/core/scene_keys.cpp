@@ -118,6 +118,10 @@ const std::vector<KeySpec>& Scene::keys() {
       {"sph.strain_rate_weight", KeyType::String, "\"neighbour\"", "", 0, 0, false, false, "neighbour|own", "",
        "weight of neighbour b in the strain rate: neighbour, m_b/rho_b (MODEL.md Sect. 4); own, m_b/rho_a "
        "(miluphcuda's, and the momentum equation's: docs/collide.md, the energy ledger)"},
+      {"sph.pair_precision", KeyType::String, "\"double\"", "", 0, 0, false, false, "double|single", "",
+       "arithmetic of the production scene's pair loop (viscosity, with or without the switch, no other optional "
+       "term; AVX-512): double; single, the pair terms and each lane's sums in float, the sums after them in double "
+       "(docs/performance.md)"},
       {"sph.xsph", KeyType::Real, "0.0", "", 0, 1, false, false, "", "1", "XSPH epsilon (0: off)"},
 
       {"integrator.courant", KeyType::Real, "0.3", "", 0, 1, true, false, "", "1",

@@ -127,6 +127,23 @@ std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& w
   return dispatch<Law>(std::move(law), sp, what, f);
 }
 
+// sph.pair_precision = "single" has only the vector pair loop's terms: a
+// scene that needs the generic loop says so rather than running in double.
+void check_single_pairs(const Scene& scene, const SphParams& sp) {
+  std::string why;
+  if (!vector_pairs<true, false, false, false, false>()) why = "this build has no AVX-512 (__AVX512F__)";
+  else if (!(sp.alpha > 0 || sp.beta > 0)) why = "the scene has no artificial viscosity";
+  else if (sp.art_eps > 0) why = "sph.artificial_stress is on";
+  else if (sp.xsph > 0) why = "sph.xsph is on";
+  else if (scene.string("sph.gradient_correction") != "none") why = "sph.gradient_correction is on";
+  else if (scene.string("sph.continuity") != "volume") why = "sph.continuity is \"mass\"";
+  else if (sp.own_strain_weight) why = "sph.strain_rate_weight is \"own\"";
+  if (!why.empty())
+    throw Error("sph.pair_precision = \"single\" covers only the vector pair loop (artificial viscosity, with or "
+                "without the switch, and no other optional term), but " + why,
+                scene.location_of({"sph.pair_precision"}));
+}
+
 }  // namespace
 
 std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
@@ -165,6 +182,8 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
                   "top of each particle's coefficient)",
                   scene.location_of({"sph.av_alpha_min", "sph.alpha"}));
   }
+  sp.single_pairs = scene.string("sph.pair_precision") == "single";
+  if (sp.single_pairs) check_single_pairs(scene, sp);
   if (sp.art_eps > 0 && !(dx < sp.h))
     throw Error("artificial stress needs lattice.spacing below sph.smoothing_length", scene.location_of({"sph.artificial_stress", "sph.smoothing_length"}));
   const std::string model = scene.string("material.model");

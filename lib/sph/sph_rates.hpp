@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -50,6 +51,7 @@
 #include "neighbour_records.hpp"
 #include "neighbour_selection.hpp"
 #include "pair_sums_avx512.hpp"
+#include "pair_sums_avx512_single.hpp"
 #include "particles.hpp"
 
 namespace dustsph {
@@ -80,6 +82,9 @@ struct SphParams {
   // The vector pair loop where it covers the scene's terms (vector_pairs());
   // false runs the generic loop, the reference of the unit tests.
   bool vector_pairs = true;
+  // The vector pair loop in single precision (sph.pair_precision =
+  // "single", pair_sums_avx512_single.hpp); the sums after it stay double.
+  bool single_pairs = false;
   // The strain rate's neighbour weight (sph.strain_rate_weight): false,
   // m_b/rho_b as the continuity's (MODEL.md Sect. 4); true, m_b/rho_a as
   // miluphcuda's and as the momentum equation's own (docs/collide.md, the
@@ -163,6 +168,7 @@ struct StageScratch {
   std::vector<double> av_coefficient;  // the time-dependent coefficient (with Balsara's factor only)
   std::array<std::vector<double>, 6> C;  // correction matrix C_a = M_a^-1, symmetric (correct_all only)
   NeighbourRecords records;       // the vector pair loop's view of each particle
+  NeighbourRecordsSingle records_single;  // the same in single precision (SphParams::single_pairs)
 };
 
 // Calls f(a, nb, m) for every particle a with the indices nb[0 .. m) of the
@@ -423,6 +429,38 @@ inline void write_records(const Particles& p, StageScratch& s, bool with_switch)
   }
 }
 
+// The single-precision records (neighbour_records.hpp): the same values,
+// positions and velocities relative to the middle of their bounding boxes
+// (RecordOrigin), rounded once to float.
+inline void write_records_single(const Particles& p, StageScratch& s, bool with_switch) {
+  const std::size_t n = p.size();
+  s.records_single.resize(n);
+  double lo[6], hi[6];
+  for (int d = 0; d < 6; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
+  const std::array<const std::vector<double>*, 6> field = {&p.pos[0], &p.pos[1], &p.pos[2],
+                                                           &p.vel[0], &p.vel[1], &p.vel[2]};
+  for (int d = 0; d < 6; ++d) {
+    double l = lo[d], u = hi[d];
+    const double* __restrict w = field[d]->data();
+#pragma omp parallel for schedule(static) reduction(min : l) reduction(max : u)
+    for (std::size_t a = 0; a < n; ++a) l = std::min(l, w[a]), u = std::max(u, w[a]);
+    lo[d] = l, hi[d] = u;
+  }
+  RecordOrigin o;
+  for (int d = 0; d < 3; ++d)
+    o.x[d] = n ? 0.5 * (lo[d] + hi[d]) : 0.0, o.v[d] = n ? 0.5 * (lo[3 + d] + hi[3 + d]) : 0.0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    float* r = s.records_single.record(a);
+    for (int d = 0; d < 3; ++d)
+      r[kRecX + d] = float(p.pos[d][a] - o.x[d]), r[kRecVx + d] = float(p.vel[d][a] - o.v[d]);
+    r[kRecMass] = float(p.mass[a]), r[kRecRho] = float(p.density[a]);
+    for (std::size_t c = 0; c < 6; ++c) r[kRecP0 + c] = float(s.P[c][a]);
+    r[kRecC] = float(s.bulk_speed[a]);
+    r[kRecSwitch] = with_switch ? float(s.av_switch[a]) : 1.0f;
+  }
+}
+
 // The vector pair loop (pair_sums_avx512.hpp) covers the production scene's
 // terms: the artificial viscosity with or without Balsara's switch, and
 // none of the other optional terms. Every other combination, and a build
@@ -470,7 +508,9 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   if (correct_all) correction_matrices(p, grid, reach, sp.h, s);
   constexpr bool kVector = vector_pairs<Viscosity, ArtificialStress, Xsph, Correct, MassContinuity>();
   const bool vector = kVector && sp.vector_pairs && !sp.own_strain_weight;
-  if (vector) write_records(p, s, Switch);
+  const bool single = vector && sp.single_pairs;
+  if (single) write_records_single(p, s, Switch);
+  else if (vector) write_records(p, s, Switch);
 
   const CubicSpline kernel(sp.h);
   const double h = sp.h, h2 = h * h, eta2 = 0.01 * h2;
@@ -507,10 +547,16 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double div_vol = 0;    // sum_b V_b v_ab . grad W_ab (the continuity's, with own strain weights)
 #if defined(__AVX512F__)
     if constexpr (sizeof(*bidx) == 4) {
-      const std::size_t m8 = (m + 7) / 8 * 8;
-      for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
       PairSums sums;
-      pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pair_constants, sums);
+      if (single) {
+        const std::size_t m16 = (m + 15) / 16 * 16;
+        for (std::size_t q = m; q < m16; ++q) bidx[q] = a;  // pairs (a, a) add zeros
+        pair_sums_avx512_single<Switch>(s.records_single, bidx, m16, s.records_single.record(a), pair_constants, sums);
+      } else {
+        const std::size_t m8 = (m + 7) / 8 * 8;
+        for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
+        pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pair_constants, sums);
+      }
       G0 = sums.G[0], G1 = sums.G[1], G2 = sums.G[2], G3 = sums.G[3], G4 = sums.G[4], G5 = sums.G[5];
       G6 = sums.G[6], G7 = sums.G[7], G8 = sums.G[8];
       ax = sums.acc[0], ay = sums.acc[1], az = sums.acc[2], mu_max = sums.mu_max;

@@ -502,10 +502,10 @@ namespace {
 // Balsara's switch) on a jittered block with random velocities, densities
 // and stresses, from the vector pair loop or from the generic loop.
 template <bool Switch>
-Rates viscous_rates(const Particles& p, bool vector_pairs) {
+Rates viscous_rates(const Particles& p, bool vector_pairs, bool single_pairs = false) {
   ElasticLaw law{1e5, 5e4, kRhoS};
   SphParams sp;
-  sp.h = kH, sp.alpha = 1, sp.beta = 2, sp.dx = kDx, sp.vector_pairs = vector_pairs;
+  sp.h = kH, sp.alpha = 1, sp.beta = 2, sp.dx = kDx, sp.vector_pairs = vector_pairs, sp.single_pairs = single_pairs;
   CellGrid grid;
   grid.build(p.pos, kH / 2);
   StageScratch s;
@@ -560,6 +560,63 @@ TEST(SphRates, VectorPairLoopMatchesTheGenericLoop) {
     GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop to compare";
   expect_vector_loop_matches_generic<true>();
   expect_vector_loop_matches_generic<false>();
+}
+
+namespace {
+
+// The single-precision pair loop against the double one on the jittered
+// block: each rate within `tol` of the largest of its kind, and momentum
+// conserved to the float rounding of the sums.
+template <bool Switch>
+void expect_single_loop_near_double(const Particles& p, double tol) {
+  const Rates one = viscous_rates<Switch>(p, true, true), dbl = viscous_rates<Switch>(p, true, false);
+  for (int d = 0; d < 3; ++d) EXPECT_LT(relative_gap(one.dvel[d], dbl.dvel[d]), tol) << "dv/dt " << d;
+  EXPECT_LT(relative_gap(one.drho, dbl.drho), tol);
+  for (int c = 0; c < 6; ++c) EXPECT_LT(relative_gap(one.dS[c], dbl.dS[c]), tol) << "dS/dt " << c;
+  EXPECT_LT(relative_gap(one.signal, dbl.signal), tol);
+  EXPECT_LT(relative_gap(one.power_viscous, dbl.power_viscous), tol);
+  EXPECT_EQ(one.interactions, dbl.interactions);
+  double sum[3] = {0, 0, 0}, scale = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int d = 0; d < 3; ++d) sum[d] += p.mass[a] * one.dvel[d][a], scale += std::abs(p.mass[a] * one.dvel[d][a]);
+  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(sum[d]), tol * scale) << "momentum " << d;
+}
+
+}  // namespace
+
+TEST(SphRates, SinglePrecisionPairLoopNearTheDoubleOne) {
+  // Float pair terms and lane sums, reduced in double (sph.pair_precision =
+  // "single"): the rates within 2e-6 of the largest (2.6e-7 measured), on the block as it is
+  // and moved 1 m from the origin at 12.5 m/s (the records are relative to
+  // the bodies' bounding boxes, so neither moves the rounding).
+  if (!vector_pairs<true, false, false, false, false>())
+    GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop";
+  Particles p = jittered_block(9, 21);
+  expect_single_loop_near_double<true>(p, 2e-6);
+  expect_single_loop_near_double<false>(p, 2e-6);
+  for (std::size_t a = 0; a < p.size(); ++a) p.pos[0][a] += 1.0, p.vel[0][a] += 12.5;
+  expect_single_loop_near_double<true>(p, 2e-6);
+}
+
+TEST(SphRates, SinglePrecisionPairLoopSameBitsInAnyParticleOrder) {
+  if (!vector_pairs<true, false, false, false, false>())
+    GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop";
+  Particles p = jittered_block(8, 13);
+  std::vector<std::uint32_t> shuffle(p.size());
+  for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = std::uint32_t((i * 7919) % shuffle.size());
+  p.permute(shuffle);
+  Rates unsorted = viscous_rates<true>(p, true, true);
+  CellGrid grid;
+  grid.build(p.pos, kH / 2);
+  Particles q = p;
+  q.permute(grid.order());
+  Rates sorted = viscous_rates<true>(q, true, true);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::uint32_t a = grid.order()[i];
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(sorted.dvel[d][i], unsorted.dvel[d][a]);
+    ASSERT_EQ(sorted.drho[i], unsorted.drho[a]);
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(sorted.dS[c][i], unsorted.dS[c][a]);
+  }
 }
 
 TEST(SphRates, VectorPairLoopSameBitsInAnyParticleOrder) {
