@@ -96,6 +96,12 @@ WAVE_DXS := 4e-3 3e-3 2e-3
 VAL_JSON := $(VAL_DIR)/conservation.json $(VAL_DIR)/conservation_oblique.json $(VAL_DIR)/rest.json \
             $(WAVE_DXS:%=$(VAL_DIR)/wave_%.json) $(VAL_DIR)/wave_visc_3e-3.json $(VAL_DIR)/rings_as.json $(VAL_DIR)/rings_noas.json \
             $(VAL_DIR)/compaction.json
+# Extra collide options for the scenes of the production pair loop (a, b, e
+# and the viscous wave), e.g. the single-precision check of
+# docs/performance.md:
+#   make -C pipelines VAL_DIR=../runs/validation_single FIG=../runs/validation_single \
+#     VAL_SET="--set sph.pair_precision=single" ../runs/validation_single/rest.json
+VAL_SET  ?=
 # Run the analysis, keep its JSON whatever the verdict.
 ANALYSE   = $(VPY) $(1) --json $@.part || true; test -s $@.part && mv $@.part $@
 
@@ -110,13 +116,13 @@ $(DOCS)/validation.md: $(VAL_JSON) $(VAL)/validate.py $(VAL)/report.md.in
 $(VAL_DIR)/conservation.json: $(VAL)/conservation.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/cons_in.h5
-	$(BIN)/collide --force --quiet $(VAL_DIR)/cons_in.h5 -o $(VAL_DIR)/cons_out.h5
+	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/cons_in.h5 -o $(VAL_DIR)/cons_out.h5
 	$(call ANALYSE,conservation $(VAL_DIR)/cons_in.h5 $(VAL_DIR)/cons_out.h5 $(VAL_DIR)/cons_out.snap00?.h5 --plot $(FIG)/val_conservation.png)
 
 $(VAL_DIR)/conservation_oblique.json: $(VAL)/conservation.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< --set projectile.impact_parameter=0.03 -o $(VAL_DIR)/consb_in.h5
-	$(BIN)/collide --force --quiet $(VAL_DIR)/consb_in.h5 -o $(VAL_DIR)/consb_out.h5
+	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/consb_in.h5 -o $(VAL_DIR)/consb_out.h5
 	$(call ANALYSE,conservation $(VAL_DIR)/consb_in.h5 $(VAL_DIR)/consb_out.h5 $(VAL_DIR)/consb_out.snap00?.h5 --plot $(FIG)/val_conservation_oblique.png)
 
 # (b) a clumpy dust sphere at rest with 1 mm/s noise, 20 crossing times
@@ -124,7 +130,7 @@ $(VAL_DIR)/rest.json: $(VAL)/rest.toml $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/co
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/rest_grid.h5
 	$(BIN)/seedclumps --force --quiet $(VAL_DIR)/rest_grid.h5 -o $(VAL_DIR)/rest_in.h5 --set clumps.sigma=0.05 > /dev/null
-	$(BIN)/collide --force --quiet $(VAL_DIR)/rest_in.h5 -o $(VAL_DIR)/rest_out.h5
+	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/rest_in.h5 -o $(VAL_DIR)/rest_out.h5
 	$(BIN)/fof --force --quiet $(VAL_DIR)/rest_out.h5 -o $(VAL_DIR)/rest_fof.h5
 	$(call ANALYSE,rest $(VAL_DIR)/rest_in.h5 $(VAL_DIR)/rest_out.h5 $(VAL_DIR)/rest_fof.h5 --plot $(FIG)/val_rest.png)
 
@@ -139,7 +145,7 @@ $(VAL_DIR)/wave_%.json: $(VAL)/wave.toml $(BIN)/mkgrid $(BIN)/collide
 
 # the same with the default artificial viscosity, at dx = 3 mm
 $(VAL_DIR)/wave_visc_3e-3.json: $(VAL_DIR)/wave_3e-3.json
-	$(BIN)/collide --force --quiet $(VAL_DIR)/wave_3e-3_in.h5 -o $(VAL_DIR)/wave_visc_3e-3_out.h5 --set sph.alpha=1 --set sph.beta=2
+	$(BIN)/collide --force --quiet $(VAL_DIR)/wave_3e-3_in.h5 -o $(VAL_DIR)/wave_visc_3e-3_out.h5 --set sph.alpha=1 --set sph.beta=2 $(VAL_SET)
 	$(call ANALYSE,wave $(VAL_DIR)/wave_visc_3e-3_out.snap00?.h5 --plot $(FIG)/val_wave_visc_3e-3.png)
 
 # (d) rubber rings with and without artificial stress
@@ -154,7 +160,7 @@ $(VAL_DIR)/rings_as.json $(VAL_DIR)/rings_noas.json: $(VAL_DIR)/rings_%.json: $(
 $(VAL_DIR)/compaction.json: $(VAL)/compaction.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/comp_in.h5
-	$(BIN)/collide --force --quiet $(VAL_DIR)/comp_in.h5 -o $(VAL_DIR)/comp_out.h5
+	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/comp_in.h5 -o $(VAL_DIR)/comp_out.h5
 	$(call ANALYSE,compaction $(VAL_DIR)/comp_in.h5 $(VAL_DIR)/comp_out.snap0??.h5 $(VAL_DIR)/comp_out.h5 --plot $(FIG)/val_compaction.png)
 
 # ==============================================================================

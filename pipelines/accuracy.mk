@@ -61,8 +61,11 @@ ACC_COLL_T   := 0.04
 # radial return onto the yield surface), and with Balsara's switch from a
 # pass of its own on the current velocities (sph.av_switch = balsara, the
 # default until the sweep of docs/paper/ was complete) instead of lagged by
-# one step: their time-step ladders only, against the default's
-ACC_COLL_VARIANTS := collisionheun collisionsqrt collisionbalsara
+# one step, and with the pair loop in single precision (sph.pair_precision
+# = single, docs/performance.md): their time-step ladders only, against the
+# default's
+ACC_COLL_VARIANTS := collisionheun collisionsqrt collisionbalsara collisionsingle
+acc_opt_collisionsingle  := --set sph.pair_precision=single
 acc_opt_collisionheun    := --set integrator.scheme=heun --set sph.av_switch=balsara
 acc_opt_collisionsqrt    := --set material.yield_limiter=sqrt
 acc_opt_collisionbalsara := --set sph.av_switch=balsara

@@ -13,8 +13,10 @@
 # lagged by one step: no pass of its own), the switch with its own pass
 # (sph.av_switch = balsara, the default until the sweep of docs/paper/ was
 # complete), and the plain gather micro-kernel of the same pair physics
-# (bench/pairkernel.cpp); then BENCH_PAIRS alternated pairs of the baseline
-# and the default, with their median speed-up and interactions/s.
+# (bench/pairkernel.cpp), and the default with the pair loop in single
+# precision (sph.pair_precision = single); then BENCH_PAIRS alternated runs
+# of the baseline, the default and the single-precision loop, with their
+# median speed-ups and interactions/s.
 # ==============================================================================
 
 BENCH_DIR      ?= $(DOCS)/bench
@@ -61,8 +63,8 @@ $(ROOT)/build/bench/pairkernel: bench/pairkernel.cpp
 
 # One run, back to back on the same machine: baseline, Heun, the
 # leapfrog without the switch, the default (lagged switch), the switch's own
-# pass, kernel; then BENCH_PAIRS alternated pairs of the baseline and the
-# default, whose median ratio is the speed-up that the machine's drift
+# pass, single precision, kernel; then BENCH_PAIRS alternated pairs of the
+# baseline and the default (and the single-precision loop), whose median ratio is the speed-up that the machine's drift
 # (10 to 30 % between runs minutes apart) disturbs least.
 $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
                            $(ROOT)/build/bench/pairkernel scenes/paper.toml
@@ -73,10 +75,12 @@ $(BENCH_DIR)/step_raw.txt: $(BIN)/sphbench $(BENCH_BASE_DIR)/bin/sphbench \
 	  echo "== noswitch"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=none; \
 	  echo "== default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS); \
 	  echo "== balsara"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.av_switch=balsara; \
+	  echo "== single"; OMP_NUM_THREADS=2 $(BIN)/sphbench --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.pair_precision=single; \
 	  echo "== kernel"; OMP_NUM_THREADS=2 $(ROOT)/build/bench/pairkernel 66 3.75 5; \
 	  for k in $$(seq $(BENCH_PAIRS)); do \
 	    echo "== pair $$k baseline"; OMP_NUM_THREADS=2 $(BENCH_BASE_DIR)/bin/sphbench --quiet --config $(BENCH_BASE_DIR)/pipelines/scenes/paper.toml --steps $(BENCH_STEPS); \
 	    echo "== pair $$k default"; OMP_NUM_THREADS=2 $(BIN)/sphbench --quiet --config scenes/paper.toml --steps $(BENCH_STEPS); \
+	    echo "== pair $$k single"; OMP_NUM_THREADS=2 $(BIN)/sphbench --quiet --config scenes/paper.toml --steps $(BENCH_STEPS) --set sph.pair_precision=single; \
 	  done; } > $@.part
 	mv $@.part $@
 

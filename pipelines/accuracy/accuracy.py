@@ -12,8 +12,9 @@ Subcommands:
 
 SCENE is wave, compaction, rings, spin, spin0, collision, collisionheun (the
 collision run with integrator.scheme = heun), collisionsqrt (with
-material.yield_limiter = sqrt) or collisionbalsara (with sph.av_switch =
-balsara: the switch's own pass instead of the default's lag). In a scene's rows, the
+material.yield_limiter = sqrt), collisionbalsara (with sph.av_switch =
+balsara: the switch's own pass instead of the default's lag) or
+collisionsingle (with sph.pair_precision = single). In a scene's rows, the
 resolution ladder is the set of runs that share the time-step factor used at
 the most resolutions, the time-step ladder the set that shares the dx run
 with the most factors. An error is measured against the exact answer where
@@ -210,7 +211,8 @@ TITLES = {"wave": "Elastic P-wave speed", "compaction": "Compaction between pist
 # only): measured, plotted and fitted as the collision.
 COLLISION_VARIANTS = {"collisionheun": "Heun's scheme (integrator.scheme = heun, the former default)",
                       "collisionsqrt": "the square-root limiter (material.yield_limiter = sqrt)",
-                      "collisionbalsara": "Balsara's switch from a pass of its own (sph.av_switch = balsara), not lagged"}
+                      "collisionbalsara": "Balsara's switch from a pass of its own (sph.av_switch = balsara), not lagged",
+                      "collisionsingle": "the pair loop in single precision (sph.pair_precision = single)"}
 for _name, _what in COLLISION_VARIANTS.items():
     MEASURE[_name], PRIMARY[_name], SECONDARY[_name] = q_collision, PRIMARY["collision"], SECONDARY["collision"]
     TITLES[_name] = "The paper's collision with " + _what
