@@ -47,6 +47,10 @@ var_set_sqrtlimiter := --set material.yield_limiter=sqrt
 var_set_stageplastic := --set integrator.plastic_update=stage
 # The default with the pair loop in single precision (docs/performance.md).
 var_set_single      := --set sph.pair_precision=single
+# The default with the step factors 1e-6 larger (relative): a perturbation
+# of the size of the single precision's rounding, to tell how much of a
+# difference between two runs the trajectory's own sensitivity makes.
+var_set_nudged      := --set integrator.courant=0.3000003 --set integrator.force_factor=0.3000003
 # A cubic spline of support 2h with the paper's h is ours with h doubled
 # (7.5 dx, about 1,800 neighbours); the fof linking length follows it. A
 # variant's h replaces the resolution's (a key may be set only once); `=`,

@@ -90,7 +90,8 @@ class SolverImpl final : public Solver {
                                                   : params_.lagged_switch ? ", Balsara switch (lagged by one step)"
                                                                           : ", Balsara switch")
                    : "") +
-           (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "");
+           (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "") +
+           (params_.single_pairs ? ", pair loop in single precision" : "");
   }
 
  private:

@@ -11,7 +11,9 @@
 // the result is the same bits for any number of threads. The production
 // scene's terms (viscosity, with or without the switch, and nothing else)
 // run a hand-vectorised pair loop (pair_sums_avx512.hpp) with the same
-// formulas, which differs from the generic loop by rounding only.
+// formulas, which differs from the generic loop by rounding only; with
+// sph.pair_precision = "single" its pair terms are float
+// (pair_sums_avx512_single.hpp), everything after the pair sums double.
 //
 // Template flags select the optional terms once at start-up; a disabled term
 // is compiled out of the pair loop. Two formulation alternatives of MODEL.md

@@ -444,3 +444,43 @@ PY
   assert_success
   resume_gives_one_h5 "${MB[@]}"
 }
+
+@test "the single-precision pair loop (sph.pair_precision = single): says so, same bits on 1 and 2 threads, resumes bit for bit, the double run's trajectory to 1e-7 of the displacement, and a clear error where it does not apply" {
+  make_input
+  SP=(--set sph.pair_precision=single)
+  run env OMP_NUM_THREADS=1 collide in.h5 -o one.h5 "${SP[@]}"
+  if [[ "$output" == *"this build has no AVX-512"* ]]; then
+    skip "built without AVX-512: no vector pair loop, no single precision"
+  fi
+  assert_success
+  assert_output --partial "pair loop in single precision"
+  same_bits_on_two_threads "${SP[@]}"
+  stop_after_7_steps "${SP[@]}"
+  resume_gives_one_h5 "${SP[@]}"
+  collide in.h5 -o double.h5 --quiet
+  run $PY - <<'PY'
+import h5py, numpy as np
+a, b, g = h5py.File("one.h5"), h5py.File("double.h5"), h5py.File("in.h5")
+def by_id(f):
+    return f["particles/position"][:][np.argsort(f["particles/id"][:])]
+xa, xb, x0 = by_id(a), by_id(b), by_id(g)
+moved = np.sqrt(((xb - x0) ** 2).sum(1)).mean()
+diff = np.sqrt(((xa - xb) ** 2).sum(1)).mean()
+p = a["log/momentum"][:]
+rel = np.abs(p - p[0]).max() / np.abs(p[0]).max()
+print(moved, diff, rel)
+# The float rounding of the pair sums (2.6e-7 of the largest rate) moves the
+# trajectory by 5e-9 of the displacement, far less than the time error
+# (about 4e-3, the leapfrog against Heun above); momentum is conserved to
+# the float rounding of each particle's sums (1.8e-10; the double loop's
+# 5e-15).
+assert 0 < diff < 1e-7 * moved, (diff, moved)
+assert rel < 1e-8, rel
+PY
+  assert_success
+  run collide in.h5 -o x.h5 --quiet "${SP[@]}" --set sph.xsph=0.5
+  assert_failure 1
+  assert_output --partial 'sph.pair_precision = "single" covers only the vector pair loop'
+  assert_output --partial "sph.xsph is on"
+  assert_file_not_exists x.h5
+}
