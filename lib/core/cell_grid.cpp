@@ -17,12 +17,8 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
   cell_ = cell;
   std::size_t n = pos[0].size();
   if (n >= (std::size_t(1) << 32)) throw Error("more than 2^32 particles are not supported");
-  auto& keyed = keyed_;  // kept between builds: no allocation a step
-  keyed.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) keyed[i] = {key_of(pos[0][i], pos[1][i], pos[2][i]), std::uint32_t(i)};
-  // Already sorted (the common case after a permutation): skip the sort.
-  if (!std::is_sorted(keyed.begin(), keyed.end())) std::sort(keyed.begin(), keyed.end());
+  sort_keyed(pos);
+  const auto& keyed = keyed_;
 
   order_.resize(n);
   cell_key_.clear();
@@ -49,9 +45,35 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
   }
 }
 
+// keyed_ <- the (key, particle) pairs of `pos`, ascending. The pairs are
+// distinct, so their order is unique and any way of sorting them gives the
+// same grid. After a permutation into the previous build's order
+// (mark_permuted) the particles whose key is unchanged are already in
+// order; only those that changed cell (a few in a hundred a step) are
+// sorted, then merged in: O(n) instead of O(n log n).
+void CellGrid::sort_keyed(const std::array<std::vector<double>, 3>& pos) {
+  const std::size_t n = pos[0].size();
+  keys_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) keys_[i] = key_of(pos[0][i], pos[1][i], pos[2][i]);
+  if (keyed_matches_ && keyed_.size() == n) {
+    kept_.clear(), moved_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      (keys_[i] == keyed_[i].first ? kept_ : moved_).push_back({keys_[i], std::uint32_t(i)});
+    std::sort(moved_.begin(), moved_.end());
+    std::merge(kept_.begin(), kept_.end(), moved_.begin(), moved_.end(), keyed_.begin());
+  } else {
+    keyed_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) keyed_[i] = {keys_[i], std::uint32_t(i)};
+    if (!std::is_sorted(keyed_.begin(), keyed_.end())) std::sort(keyed_.begin(), keyed_.end());
+  }
+  keyed_matches_ = false;
+}
+
 void CellGrid::mark_permuted() {
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = std::uint32_t(i);
   sorted_ = true;
+  keyed_matches_ = true;
 }
 
 std::int64_t CellGrid::cell_of(double x, double y, double z) const { return find(key_of(x, y, z)); }

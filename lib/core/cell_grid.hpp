@@ -143,7 +143,14 @@ class CellGrid {
   std::vector<std::uint32_t> start_;     // cells() + 1 offsets into order_
   std::vector<std::int64_t> table_;      // hash slot -> cell, -1 empty
   bool sorted_ = false;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed_;  // (key, particle), build's scratch
+  // (key, particle) in order, build's scratch; after mark_permuted() entry i
+  // is particle i's key of that build (keyed_matches_), so the next build
+  // sorts only the particles whose cell changed (sort_keyed).
+  using Keyed = std::pair<std::uint64_t, std::uint32_t>;
+  std::vector<Keyed> keyed_, kept_, moved_;
+  std::vector<std::uint64_t> keys_;
+  bool keyed_matches_ = false;
+  void sort_keyed(const std::array<std::vector<double>, 3>& pos);
 };
 
 }  // namespace dustsph

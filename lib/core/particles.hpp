@@ -43,7 +43,10 @@ template <class T>
 void permute_array(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
   if (v.empty()) return;
   scratch.resize(v.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = v[order[i]];
+  const std::size_t n = order.size();
+  // A gather: each element written once, so threads change nothing but the time.
+#pragma omp parallel for schedule(static) if (n > 65536)
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = v[order[i]];
   v.swap(scratch);
 }
 

@@ -39,17 +39,39 @@ double Integrator::choose_dt(const Particles& p, const Rates& k, double dt_limit
     mtot += p.mass[a];
   }
   for (double& v : vcm) v /= mtot;
-  double dt_courant = std::numeric_limits<double>::infinity(), dt_force = dt_courant;
-  std::size_t limit_courant = 0, limit_force = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    const double u = std::sqrt(std::pow(p.vel[0][a] - vcm[0], 2) + std::pow(p.vel[1][a] - vcm[1], 2) +
-                               std::pow(p.vel[2][a] - vcm[2], 2));
-    double c = ip_.courant * h / std::max(k.signal[a], u);
-    double acc = std::sqrt(k.dvel[0][a] * k.dvel[0][a] + k.dvel[1][a] * k.dvel[1][a] + k.dvel[2][a] * k.dvel[2][a]);
-    double f = acc > 0 ? ip_.force_factor * std::sqrt(h / acc) : std::numeric_limits<double>::infinity();
-    if (c < dt_courant) dt_courant = c, limit_courant = a;
-    if (f < dt_force) dt_force = f, limit_force = a;
+  // The smallest of each limit and the first particle that sets it: each
+  // thread's share of the particles in order, then the shares in order, so
+  // the result is that of one pass for any number of threads (a minimum
+  // does not depend on the order; the first index breaks the ties).
+  struct Limit {
+    double dt = std::numeric_limits<double>::infinity();
+    std::size_t at = 0;
+    void take(double t, std::size_t a) {
+      if (t < dt) dt = t, at = a;
+    }
+  };
+  const std::size_t threads = std::size_t(omp_get_max_threads());
+  std::vector<Limit> courant_of(threads), force_of(threads);
+#pragma omp parallel
+  {
+    Limit lc, lf;
+    const std::size_t t = std::size_t(omp_get_thread_num());
+#pragma omp for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      const double u = std::sqrt(std::pow(p.vel[0][a] - vcm[0], 2) + std::pow(p.vel[1][a] - vcm[1], 2) +
+                                 std::pow(p.vel[2][a] - vcm[2], 2));
+      lc.take(ip_.courant * h / std::max(k.signal[a], u), a);
+      const double acc =
+          std::sqrt(k.dvel[0][a] * k.dvel[0][a] + k.dvel[1][a] * k.dvel[1][a] + k.dvel[2][a] * k.dvel[2][a]);
+      lf.take(acc > 0 ? ip_.force_factor * std::sqrt(h / acc) : std::numeric_limits<double>::infinity(), a);
+    }
+    courant_of[t] = lc, force_of[t] = lf;
   }
+  Limit courant, force;
+  for (std::size_t t = 0; t < courant_of.size(); ++t)
+    courant.take(courant_of[t].dt, courant_of[t].at), force.take(force_of[t].dt, force_of[t].at);
+  const double dt_courant = courant.dt, dt_force = force.dt;
+  const std::size_t limit_courant = courant.at, limit_force = force.at;
   double dt = std::min({dt_courant, dt_force, ip_.dt_max});
   if (!(dt >= ip_.dt_min)) {
     bool by_force = dt_force < dt_courant;

@@ -169,3 +169,32 @@ TEST(CellGrid, SortedOnlyWhenTheArraysAreInCellOrder) {
   grid.build(y, 0.01);
   EXPECT_TRUE(grid.sorted());
 }
+
+TEST(CellGrid, AfterAPermutationOnlyTheMovedAreSortedAndTheGridIsAFreshOnes) {
+  // The integrator's cycle: build, permute the arrays into order(),
+  // mark_permuted(), move the particles, build again. The second build sorts
+  // only the particles whose cell changed; its order and cells must be those
+  // of a fresh grid built on the same positions.
+  Rng rng(11, 1);
+  Points x;
+  cloud(x, rng, 4000, {0.05, -0.02, 0.0}, 0.1);
+  CellGrid grid;
+  grid.build(x, 0.01);
+  for (int round = 0; round < 4; ++round) {
+    Points y = x;
+    for (int d = 0; d < 3; ++d)
+      for (std::size_t i = 0; i < x[0].size(); ++i) y[d][i] = x[d][grid.order()[i]];
+    grid.mark_permuted();
+    // Most stay in their cells; some cross into a neighbour, a few jump far.
+    for (std::size_t i = 0; i < y[0].size(); ++i)
+      for (int d = 0; d < 3; ++d) y[d][i] += (i % 97 == 0 ? 0.05 : 0.002) * (rng.uniform() - 0.5);
+    grid.build(y, 0.01);
+    CellGrid fresh;
+    fresh.build(y, 0.01);
+    ASSERT_EQ(grid.order(), fresh.order()) << "round " << round;
+    ASSERT_EQ(grid.cells(), fresh.cells());
+    for (std::size_t c = 0; c <= grid.cells(); ++c) ASSERT_EQ(grid.begin(c), fresh.begin(c));
+    EXPECT_EQ(grid.sorted(), fresh.sorted());
+    x = y;
+  }
+}
