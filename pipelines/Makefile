@@ -116,13 +116,13 @@ $(DOCS)/validation.md: $(VAL_JSON) $(VAL)/validate.py $(VAL)/report.md.in
 $(VAL_DIR)/conservation.json: $(VAL)/conservation.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/cons_in.h5
-	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/cons_in.h5 -o $(VAL_DIR)/cons_out.h5
+	$(BIN)/collide --force --quiet $(VAL_DIR)/cons_in.h5 -o $(VAL_DIR)/cons_out.h5 $(VAL_SET)
 	$(call ANALYSE,conservation $(VAL_DIR)/cons_in.h5 $(VAL_DIR)/cons_out.h5 $(VAL_DIR)/cons_out.snap00?.h5 --plot $(FIG)/val_conservation.png)
 
 $(VAL_DIR)/conservation_oblique.json: $(VAL)/conservation.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< --set projectile.impact_parameter=0.03 -o $(VAL_DIR)/consb_in.h5
-	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/consb_in.h5 -o $(VAL_DIR)/consb_out.h5
+	$(BIN)/collide --force --quiet $(VAL_DIR)/consb_in.h5 -o $(VAL_DIR)/consb_out.h5 $(VAL_SET)
 	$(call ANALYSE,conservation $(VAL_DIR)/consb_in.h5 $(VAL_DIR)/consb_out.h5 $(VAL_DIR)/consb_out.snap00?.h5 --plot $(FIG)/val_conservation_oblique.png)
 
 # (b) a clumpy dust sphere at rest with 1 mm/s noise, 20 crossing times
@@ -130,7 +130,7 @@ $(VAL_DIR)/rest.json: $(VAL)/rest.toml $(BIN)/mkgrid $(BIN)/seedclumps $(BIN)/co
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/rest_grid.h5
 	$(BIN)/seedclumps --force --quiet $(VAL_DIR)/rest_grid.h5 -o $(VAL_DIR)/rest_in.h5 --set clumps.sigma=0.05 > /dev/null
-	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/rest_in.h5 -o $(VAL_DIR)/rest_out.h5
+	$(BIN)/collide --force --quiet $(VAL_DIR)/rest_in.h5 -o $(VAL_DIR)/rest_out.h5 $(VAL_SET)
 	$(BIN)/fof --force --quiet $(VAL_DIR)/rest_out.h5 -o $(VAL_DIR)/rest_fof.h5
 	$(call ANALYSE,rest $(VAL_DIR)/rest_in.h5 $(VAL_DIR)/rest_out.h5 $(VAL_DIR)/rest_fof.h5 --plot $(FIG)/val_rest.png)
 
@@ -160,7 +160,7 @@ $(VAL_DIR)/rings_as.json $(VAL_DIR)/rings_noas.json: $(VAL_DIR)/rings_%.json: $(
 $(VAL_DIR)/compaction.json: $(VAL)/compaction.toml $(BIN)/mkgrid $(BIN)/collide
 	@mkdir -p $(@D)
 	$(BIN)/mkgrid --force --quiet --config $< -o $(VAL_DIR)/comp_in.h5
-	$(BIN)/collide --force --quiet $(VAL_SET) $(VAL_DIR)/comp_in.h5 -o $(VAL_DIR)/comp_out.h5
+	$(BIN)/collide --force --quiet $(VAL_DIR)/comp_in.h5 -o $(VAL_DIR)/comp_out.h5 $(VAL_SET)
 	$(call ANALYSE,compaction $(VAL_DIR)/comp_in.h5 $(VAL_DIR)/comp_out.snap0??.h5 $(VAL_DIR)/comp_out.h5 --plot $(FIG)/val_compaction.png)
 
 # ==============================================================================
