@@ -49,8 +49,8 @@ void CellGrid::build(const std::array<std::vector<double>, 3>& pos, double cell)
 // distinct, so their order is unique and any way of sorting them gives the
 // same grid. After a permutation into the previous build's order
 // (mark_permuted) the particles whose key is unchanged are already in
-// order; only those that changed cell (a few in a hundred a step) are
-// sorted, then merged in: O(n) instead of O(n log n).
+// order; only those that changed cell since are sorted, then merged in:
+// O(n) and a sort of the few, instead of a sort of all n.
 void CellGrid::sort_keyed(const std::array<std::vector<double>, 3>& pos) {
   const std::size_t n = pos[0].size();
   keys_.resize(n);

@@ -18,7 +18,7 @@ namespace dustsph {
 
 // The fields of a record, in order.
 enum RecordField {
-  kRecX, kRecY, kRecZ, kRecVx, kRecVy, kRecVz, kRecMass, kRecRho,      // first cache line (double)
+  kRecX, kRecY, kRecZ, kRecVx, kRecVy, kRecVz, kRecMass, kRecRho,      // a double record's first line
   kRecP0, kRecP1, kRecP2, kRecP3, kRecP4, kRecP5, kRecC, kRecSwitch,  // sigma/rho^2 (StressComponent order), c, f
   kRecFields
 };
@@ -34,7 +34,6 @@ class BasicNeighbourRecords {
   }
   T* record(std::size_t a) { return base_ + a * kRecFields; }
   const T* record(std::size_t a) const { return base_ + a * kRecFields; }
-  void clear() { storage_ = {}, base_ = nullptr; }
 
  private:
   std::vector<T> storage_;

@@ -8,7 +8,8 @@
 // contractions, and so its bits (docs/performance.md). A change to one
 // loop's formulas is a change to both.
 //
-// What is single and what is not (docs/performance.md, "Single precision"):
+// What is single and what is not (docs/performance.md, "The pair loop in
+// single precision"):
 //   - each neighbour's values come from a record of sixteen floats
 //     (NeighbourRecordsSingle), the positions and velocities relative to
 //     the records' reference point (RecordOrigin), so x_ab and v_ab are the
