@@ -57,11 +57,21 @@ void CellGrid::sort_keyed(const std::array<std::vector<double>, 3>& pos) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) keys_[i] = key_of(pos[0][i], pos[1][i], pos[2][i]);
   if (keyed_matches_ && keyed_.size() == n) {
-    kept_.clear(), moved_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      (keys_[i] == keyed_[i].first ? kept_ : moved_).push_back({keys_[i], std::uint32_t(i)});
+    // The kept ones packed to the front of keyed_, in order; the moved ones
+    // sorted apart; then merged from the back, where neither is overwritten
+    // before it is read.
+    moved_.clear();
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Keyed e{keys_[i], std::uint32_t(i)};
+      if (e.first == keyed_[i].first) keyed_[kept++] = e;
+      else moved_.push_back(e);
+    }
     std::sort(moved_.begin(), moved_.end());
-    std::merge(kept_.begin(), kept_.end(), moved_.begin(), moved_.end(), keyed_.begin());
+    std::size_t out = n, from_kept = kept, from_moved = moved_.size();
+    while (from_moved > 0)
+      keyed_[--out] = (from_kept > 0 && moved_[from_moved - 1] < keyed_[from_kept - 1]) ? keyed_[--from_kept]
+                                                                                      : moved_[--from_moved];
   } else {
     keyed_.resize(n);
     for (std::size_t i = 0; i < n; ++i) keyed_[i] = {keys_[i], std::uint32_t(i)};

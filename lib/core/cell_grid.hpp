@@ -147,7 +147,7 @@ class CellGrid {
   // is particle i's key of that build (keyed_matches_), so the next build
   // sorts only the particles whose cell changed (sort_keyed).
   using Keyed = std::pair<std::uint64_t, std::uint32_t>;
-  std::vector<Keyed> keyed_, kept_, moved_;
+  std::vector<Keyed> keyed_, moved_;
   std::vector<std::uint64_t> keys_;
   bool keyed_matches_ = false;
   void sort_keyed(const std::array<std::vector<double>, 3>& pos);

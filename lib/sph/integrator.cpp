@@ -26,6 +26,20 @@ IntegratorParams IntegratorParams::from(const Scene& scene) {
   return ip;
 }
 
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A step limit and the particle that sets it.
+struct StepLimit {
+  double dt = kInf;
+  std::size_t at = 0;
+};
+// The smaller limit, on a tie the lower particle: commutative and
+// associative, so any order of combining gives the first particle with the
+// smallest limit, as one pass in order does (a NaN limit never wins).
+StepLimit first_smallest(StepLimit a, StepLimit b) { return b.dt < a.dt || (b.dt == a.dt && b.at < a.at) ? b : a; }
+#pragma omp declare reduction(first_min : StepLimit : omp_out = first_smallest(omp_out, omp_in))
+}  // namespace
+
 double Integrator::choose_dt(const Particles& p, const Rates& k, double dt_limit) const {
   const double h = solver_->smoothing_length();
   const std::size_t n = p.size();
@@ -39,37 +53,18 @@ double Integrator::choose_dt(const Particles& p, const Rates& k, double dt_limit
     mtot += p.mass[a];
   }
   for (double& v : vcm) v /= mtot;
-  // The smallest of each limit and the first particle that sets it: each
-  // thread's share of the particles in order, then the shares in order, so
-  // the result is that of one pass for any number of threads (a minimum
-  // does not depend on the order; the first index breaks the ties).
-  struct Limit {
-    double dt = std::numeric_limits<double>::infinity();
-    std::size_t at = 0;
-    void take(double t, std::size_t a) {
-      if (t < dt) dt = t, at = a;
-    }
-  };
-  const std::size_t threads = std::size_t(omp_get_max_threads());
-  std::vector<Limit> courant_of(threads), force_of(threads);
-#pragma omp parallel
-  {
-    Limit lc, lf;
-    const std::size_t t = std::size_t(omp_get_thread_num());
-#pragma omp for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) {
-      const double u = std::sqrt(std::pow(p.vel[0][a] - vcm[0], 2) + std::pow(p.vel[1][a] - vcm[1], 2) +
-                                 std::pow(p.vel[2][a] - vcm[2], 2));
-      lc.take(ip_.courant * h / std::max(k.signal[a], u), a);
-      const double acc =
-          std::sqrt(k.dvel[0][a] * k.dvel[0][a] + k.dvel[1][a] * k.dvel[1][a] + k.dvel[2][a] * k.dvel[2][a]);
-      lf.take(acc > 0 ? ip_.force_factor * std::sqrt(h / acc) : std::numeric_limits<double>::infinity(), a);
-    }
-    courant_of[t] = lc, force_of[t] = lf;
+  // The smallest of each limit and the first particle that sets it, by a
+  // reduction whose order does not matter (first_smallest), so the result
+  // is that of one pass for any number of threads.
+  StepLimit courant, force;
+#pragma omp parallel for schedule(static) reduction(first_min : courant, force)
+  for (std::size_t a = 0; a < n; ++a) {
+    const double u = std::sqrt(std::pow(p.vel[0][a] - vcm[0], 2) + std::pow(p.vel[1][a] - vcm[1], 2) +
+                               std::pow(p.vel[2][a] - vcm[2], 2));
+    courant = first_smallest(courant, {ip_.courant * h / std::max(k.signal[a], u), a});
+    const double acc = std::sqrt(k.dvel[0][a] * k.dvel[0][a] + k.dvel[1][a] * k.dvel[1][a] + k.dvel[2][a] * k.dvel[2][a]);
+    force = first_smallest(force, {acc > 0 ? ip_.force_factor * std::sqrt(h / acc) : kInf, a});
   }
-  Limit courant, force;
-  for (std::size_t t = 0; t < courant_of.size(); ++t)
-    courant.take(courant_of[t].dt, courant_of[t].at), force.take(force_of[t].dt, force_of[t].at);
   const double dt_courant = courant.dt, dt_force = force.dt;
   const std::size_t limit_courant = courant.at, limit_force = force.at;
   double dt = std::min({dt_courant, dt_force, ip_.dt_max});

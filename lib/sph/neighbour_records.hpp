@@ -43,10 +43,11 @@ class BasicNeighbourRecords {
 using NeighbourRecords = BasicNeighbourRecords<double>;
 using NeighbourRecordsSingle = BasicNeighbourRecords<float>;
 
-// The reference point of the single-precision records: the middle of the
-// bounding box of the positions [m] and of the velocities [m/s]. A min and
-// a max are exact in any order of reduction, so the records are the same
-// bits for any number of threads and any particle order.
+// The reference point of a record's position [m] and velocity [m/s]: 0 for
+// the double records (the particles' own values); for the single-precision
+// ones the middle of the bounding boxes of the positions and of the
+// velocities. A min and a max are exact in any order of reduction, so the
+// records are the same bits for any number of threads and particle order.
 struct RecordOrigin {
   double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
 };

@@ -2,7 +2,7 @@
 // term by term, MODEL.md Sect. 4) in single precision, sixteen pairs a
 // 512-bit register instead of eight (sph.pair_precision = "single").
 // The physics is a copy of the double loop's, in float intrinsics: one
-// template for both gave the double loop's bits but a 2 % slower step (its
+// template for both gave the double loop's bits but a 1.8 % slower step (its
 // constants held as vectors, seven more register moves), and one that
 // broadcast scalars where they are used changed the double loop's
 // contractions, and so its bits (docs/performance.md). A change to one

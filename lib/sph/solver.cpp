@@ -118,31 +118,38 @@ std::unique_ptr<Solver> dispatch(Law law, const SphParams& sp, const std::string
   }
 }
 
-template <class Law>
-std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& what, const Scene& scene) {
-  const std::string grad = scene.string("sph.gradient_correction");
-  const std::string cont = scene.string("sph.continuity");
+Flags flags_of(const SphParams& sp, const Scene& scene) {
   const bool viscosity = sp.alpha > 0 || sp.beta > 0;
-  const std::string sw = scene.string("sph.av_switch");
-  Flags f{viscosity, sp.art_eps > 0, sp.xsph > 0, grad != "none", cont == "mass", viscosity && sw != "none"};
-  return dispatch<Law>(std::move(law), sp, what, f);
+  return {viscosity,
+          sp.art_eps > 0,
+          sp.xsph > 0,
+          scene.string("sph.gradient_correction") != "none",
+          scene.string("sph.continuity") == "mass",
+          viscosity && scene.string("sph.av_switch") != "none"};
 }
 
-// sph.pair_precision = "single" has only the vector pair loop's terms: a
-// scene that needs the generic loop says so rather than running in double.
+template <class Law>
+std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& what, const Scene& scene) {
+  return dispatch<Law>(std::move(law), sp, what, flags_of(sp, scene));
+}
+
+// sph.pair_precision = "single" has only the vector pair loop's terms
+// (vector_pairs, and the strain weight evaluate_rates checks): a scene that
+// needs the generic loop says which key keeps it there, rather than
+// running in double.
 void check_single_pairs(const Scene& scene, const SphParams& sp) {
-  std::string why;
-  if (!vector_pairs<true, false, false, false, false>()) why = "this build has no AVX-512 (__AVX512F__)";
-  else if (!(sp.alpha > 0 || sp.beta > 0)) why = "the scene has no artificial viscosity";
-  else if (sp.art_eps > 0) why = "sph.artificial_stress is on";
-  else if (sp.xsph > 0) why = "sph.xsph is on";
-  else if (scene.string("sph.gradient_correction") != "none") why = "sph.gradient_correction is on";
-  else if (scene.string("sph.continuity") != "volume") why = "sph.continuity is \"mass\"";
-  else if (sp.own_strain_weight) why = "sph.strain_rate_weight is \"own\"";
-  if (!why.empty())
-    throw Error("sph.pair_precision = \"single\" covers only the vector pair loop (artificial viscosity, with or "
-                "without the switch, and no other optional term), but " + why,
-                scene.location_of({"sph.pair_precision"}));
+  const Flags f = flags_of(sp, scene);
+  if (vector_pairs(f.viscosity, f.stress, f.xsph, f.correct, f.mass_continuity) && !sp.own_strain_weight) return;
+  const std::string why = !vector_pairs(true, false, false, false, false) ? "this build has no AVX-512 (__AVX512F__)"
+                          : !f.viscosity      ? "the scene has no artificial viscosity"
+                          : f.stress          ? "sph.artificial_stress is on"
+                          : f.xsph            ? "sph.xsph is on"
+                          : f.correct         ? "sph.gradient_correction is on"
+                          : f.mass_continuity ? "sph.continuity is \"mass\""
+                                              : "sph.strain_rate_weight is \"own\"";
+  throw Error("sph.pair_precision = \"single\" covers only the vector pair loop (artificial viscosity, with or "
+              "without the switch, and no other optional term), but " + why,
+              scene.location_of({"sph.pair_precision"}));
 }
 
 }  // namespace

@@ -413,67 +413,66 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
   }
 }
 
-// Each particle's record for the vector pair loop (neighbour_records.hpp):
-// x, v, m, rho, sigma/rho^2, the viscosity's sound speed and Balsara's
-// factor (1 without the switch).
-inline void write_records(const Particles& p, StageScratch& s, bool with_switch) {
+// Each particle's record for the vector pair loops (neighbour_records.hpp):
+// x - o.x, v - o.v, m, rho, sigma/rho^2, the viscosity's sound speed and
+// Balsara's factor (1 without the switch), rounded to T.
+template <class T>
+void fill_records(const Particles& p, const StageScratch& s, bool with_switch, const RecordOrigin& o,
+                  BasicNeighbourRecords<T>& records) {
   const std::size_t n = p.size();
-  s.records.resize(n);
+  records.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    double* r = s.records.record(a);
-    r[kRecX] = p.pos[0][a], r[kRecY] = p.pos[1][a], r[kRecZ] = p.pos[2][a];
-    r[kRecVx] = p.vel[0][a], r[kRecVy] = p.vel[1][a], r[kRecVz] = p.vel[2][a];
-    r[kRecMass] = p.mass[a], r[kRecRho] = p.density[a];
-    for (std::size_t c = 0; c < 6; ++c) r[kRecP0 + c] = s.P[c][a];
-    r[kRecC] = s.bulk_speed[a];
-    r[kRecSwitch] = with_switch ? s.av_switch[a] : 1.0;
+    T* r = records.record(a);
+    for (int d = 0; d < 3; ++d)
+      r[kRecX + d] = T(p.pos[d][a] - o.x[d]), r[kRecVx + d] = T(p.vel[d][a] - o.v[d]);
+    r[kRecMass] = T(p.mass[a]), r[kRecRho] = T(p.density[a]);
+    for (std::size_t c = 0; c < 6; ++c) r[kRecP0 + c] = T(s.P[c][a]);
+    r[kRecC] = T(s.bulk_speed[a]);
+    r[kRecSwitch] = with_switch ? T(s.av_switch[a]) : T(1);
   }
 }
 
-// The single-precision records (neighbour_records.hpp): the same values,
-// positions and velocities relative to the middle of their bounding boxes
-// (RecordOrigin), rounded once to float.
+// The double loop's records: the origin at 0, so the values are the
+// particles' own (x - 0 is x exactly).
+inline void write_records(const Particles& p, StageScratch& s, bool with_switch) {
+  fill_records(p, s, with_switch, RecordOrigin{}, s.records);
+}
+
+// The single-precision records: positions and velocities relative to the
+// middle of their bounding boxes (RecordOrigin), then rounded once to float.
 inline void write_records_single(const Particles& p, StageScratch& s, bool with_switch) {
   const std::size_t n = p.size();
-  s.records_single.resize(n);
-  double lo[6], hi[6];
-  for (int d = 0; d < 6; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
   const std::array<const std::vector<double>*, 6> field = {&p.pos[0], &p.pos[1], &p.pos[2],
                                                            &p.vel[0], &p.vel[1], &p.vel[2]};
+  double mid[6];
   for (int d = 0; d < 6; ++d) {
-    double l = lo[d], u = hi[d];
+    double l = std::numeric_limits<double>::infinity(), u = -l;
     const double* __restrict w = field[d]->data();
 #pragma omp parallel for schedule(static) reduction(min : l) reduction(max : u)
     for (std::size_t a = 0; a < n; ++a) l = std::min(l, w[a]), u = std::max(u, w[a]);
-    lo[d] = l, hi[d] = u;
+    mid[d] = n ? 0.5 * (l + u) : 0.0;
   }
   RecordOrigin o;
-  for (int d = 0; d < 3; ++d)
-    o.x[d] = n ? 0.5 * (lo[d] + hi[d]) : 0.0, o.v[d] = n ? 0.5 * (lo[3 + d] + hi[3 + d]) : 0.0;
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    float* r = s.records_single.record(a);
-    for (int d = 0; d < 3; ++d)
-      r[kRecX + d] = float(p.pos[d][a] - o.x[d]), r[kRecVx + d] = float(p.vel[d][a] - o.v[d]);
-    r[kRecMass] = float(p.mass[a]), r[kRecRho] = float(p.density[a]);
-    for (std::size_t c = 0; c < 6; ++c) r[kRecP0 + c] = float(s.P[c][a]);
-    r[kRecC] = float(s.bulk_speed[a]);
-    r[kRecSwitch] = with_switch ? float(s.av_switch[a]) : 1.0f;
-  }
+  for (int d = 0; d < 3; ++d) o.x[d] = mid[d], o.v[d] = mid[3 + d];
+  fill_records(p, s, with_switch, o, s.records_single);
 }
 
 // The vector pair loop (pair_sums_avx512.hpp) covers the production scene's
 // terms: the artificial viscosity with or without Balsara's switch, and
 // none of the other optional terms. Every other combination, and a build
 // without AVX-512, runs the generic loop.
+#if defined(__AVX512F__)
+constexpr bool kAvx512 = true;
+#else
+constexpr bool kAvx512 = false;
+#endif
+constexpr bool vector_pairs(bool viscosity, bool art_stress, bool xsph, bool correct, bool mass_continuity) {
+  return kAvx512 && viscosity && !art_stress && !xsph && !correct && !mass_continuity;
+}
 template <bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity>
 constexpr bool vector_pairs() {
-#if defined(__AVX512F__)
-  return Viscosity && !ArtificialStress && !Xsph && !Correct && !MassContinuity;
-#else
-  return false;
-#endif
+  return vector_pairs(Viscosity, ArtificialStress, Xsph, Correct, MassContinuity);
 }
 
 template <class Law, bool Viscosity, bool ArtificialStress, bool Xsph, bool Correct, bool MassContinuity,
@@ -549,16 +548,16 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
     double div_vol = 0;    // sum_b V_b v_ab . grad W_ab (the continuity's, with own strain weights)
 #if defined(__AVX512F__)
     if constexpr (sizeof(*bidx) == 4) {
+      // The list padded to whole vectors (16 pairs in float, 8 in double)
+      // with a itself: pairs (a, a) add zeros.
+      const std::size_t padded = single ? (m + 15) & ~std::size_t(15) : (m + 7) & ~std::size_t(7);
+      for (std::size_t q = m; q < padded; ++q) bidx[q] = a;
       PairSums sums;
-      if (single) {
-        const std::size_t m16 = (m + 15) / 16 * 16;
-        for (std::size_t q = m; q < m16; ++q) bidx[q] = a;  // pairs (a, a) add zeros
-        pair_sums_avx512_single<Switch>(s.records_single, bidx, m16, s.records_single.record(a), pair_constants, sums);
-      } else {
-        const std::size_t m8 = (m + 7) / 8 * 8;
-        for (std::size_t q = m; q < m8; ++q) bidx[q] = a;  // pairs (a, a) add zeros
-        pair_sums_avx512<Switch>(s.records, bidx, m8, s.records.record(a), pair_constants, sums);
-      }
+      if (single)
+        pair_sums_avx512_single<Switch>(s.records_single, bidx, padded, s.records_single.record(a), pair_constants,
+                                        sums);
+      else
+        pair_sums_avx512<Switch>(s.records, bidx, padded, s.records.record(a), pair_constants, sums);
       G0 = sums.G[0], G1 = sums.G[1], G2 = sums.G[2], G3 = sums.G[3], G4 = sums.G[4], G5 = sums.G[5];
       G6 = sums.G[6], G7 = sums.G[7], G8 = sums.G[8];
       ax = sums.acc[0], ay = sums.acc[1], az = sums.acc[2], mu_max = sums.mu_max;

@@ -4,6 +4,7 @@
 // momentum conservation on a random set.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cell_grid.hpp"
@@ -579,16 +580,18 @@ void expect_single_loop_near_double(const Particles& p, double tol) {
   double sum[3] = {0, 0, 0}, scale = 0;
   for (std::size_t a = 0; a < p.size(); ++a)
     for (int d = 0; d < 3; ++d) sum[d] += p.mass[a] * one.dvel[d][a], scale += std::abs(p.mass[a] * one.dvel[d][a]);
-  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(sum[d]), tol * scale) << "momentum " << d;
+  // momentum: the float rounding of each particle's sums, 9e-10 of sum |m a| measured
+  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(sum[d]), std::min(tol, 1e-8) * scale) << "momentum " << d;
 }
 
 }  // namespace
 
 TEST(SphRates, SinglePrecisionPairLoopNearTheDoubleOne) {
   // Float pair terms and lane sums, reduced in double (sph.pair_precision =
-  // "single"): the rates within 2e-6 of the largest (2.6e-7 measured), on the block as it is
-  // and moved 1 m from the origin at 12.5 m/s (the records are relative to
-  // the bodies' bounding boxes, so neither moves the rounding).
+  // "single"): the rates within 2e-6 of the largest (2.6e-7 measured), on
+  // the block as it is and moved 1 m from the origin at 12.5 m/s (the
+  // records are relative to the bodies' bounding boxes, so neither moves
+  // the rounding).
   if (!vector_pairs<true, false, false, false, false>())
     GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop";
   Particles p = jittered_block(9, 21);
@@ -598,19 +601,24 @@ TEST(SphRates, SinglePrecisionPairLoopNearTheDoubleOne) {
   expect_single_loop_near_double<true>(p, 2e-6);
 }
 
-TEST(SphRates, SinglePrecisionPairLoopSameBitsInAnyParticleOrder) {
-  if (!vector_pairs<true, false, false, false, false>())
-    GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop";
+namespace {
+
+// Each particle's sums depend only on its neighbours and their order, not
+// on where the particles lie in the arrays (nor on the threads): the vector
+// loop in double or in single precision, on a shuffled block and on the
+// same block sorted by cell.
+void expect_vector_loop_same_bits_in_any_order(bool single) {
   Particles p = jittered_block(8, 13);
   std::vector<std::uint32_t> shuffle(p.size());
   for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = std::uint32_t((i * 7919) % shuffle.size());
   p.permute(shuffle);
-  Rates unsorted = viscous_rates<true>(p, true, true);
+  Rates unsorted = viscous_rates<true>(p, true, single);
   CellGrid grid;
   grid.build(p.pos, kH / 2);
+  ASSERT_FALSE(grid.sorted());
   Particles q = p;
   q.permute(grid.order());
-  Rates sorted = viscous_rates<true>(q, true, true);
+  Rates sorted = viscous_rates<true>(q, true, single);
   for (std::size_t i = 0; i < q.size(); ++i) {
     const std::uint32_t a = grid.order()[i];
     for (int d = 0; d < 3; ++d) ASSERT_EQ(sorted.dvel[d][i], unsorted.dvel[d][a]);
@@ -619,24 +627,14 @@ TEST(SphRates, SinglePrecisionPairLoopSameBitsInAnyParticleOrder) {
   }
 }
 
+}  // namespace
+
+TEST(SphRates, SinglePrecisionPairLoopSameBitsInAnyParticleOrder) {
+  if (!vector_pairs<true, false, false, false, false>())
+    GTEST_SKIP() << "built without AVX-512 (__AVX512F__): no vector pair loop";
+  expect_vector_loop_same_bits_in_any_order(true);
+}
+
 TEST(SphRates, VectorPairLoopSameBitsInAnyParticleOrder) {
-  // Each particle's sums depend only on its neighbours and their order, not
-  // on where the particles lie in the arrays (nor on the threads).
-  Particles p = jittered_block(8, 13);
-  std::vector<std::uint32_t> shuffle(p.size());
-  for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = std::uint32_t((i * 7919) % shuffle.size());
-  p.permute(shuffle);
-  Rates unsorted = viscous_rates<true>(p, true);
-  CellGrid grid;
-  grid.build(p.pos, kH / 2);
-  ASSERT_FALSE(grid.sorted());
-  Particles q = p;
-  q.permute(grid.order());
-  Rates sorted = viscous_rates<true>(q, true);
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const std::uint32_t a = grid.order()[i];
-    for (int d = 0; d < 3; ++d) ASSERT_EQ(sorted.dvel[d][i], unsorted.dvel[d][a]);
-    ASSERT_EQ(sorted.drho[i], unsorted.drho[a]);
-    for (int c = 0; c < 6; ++c) ASSERT_EQ(sorted.dS[c][i], unsorted.dS[c][a]);
-  }
+  expect_vector_loop_same_bits_in_any_order(false);
 }
