@@ -6,7 +6,7 @@
 #   make -C pipelines outcome OUT_RES="quarter half" OUT_T_END=0.3
 # The committed report: quarter to 0.3 s, half to 0.14 s, plus
 #   OUT_RES=half OUT_V=12.5 OUT_VARIANTS=avclassical OUT_T_END=0.14
-# Variants of MODEL.md's choices run with, e.g.,
+# Variants of the choices of docs/model.md Sect. 8 run with, e.g.,
 #   OUT_VARIANTS="default avclassical sqrtlimiter stageplastic support2h lagged"
 # ==============================================================================
 
@@ -37,7 +37,7 @@ res_h2_fine    := 15e-3
 res_set_full    := --set lattice.spacing=$(res_dx_full) --set sph.smoothing_length=$(res_h_full)
 res_set_half    := --set lattice.spacing=$(res_dx_half) --set sph.smoothing_length=$(res_h_half)
 res_set_quarter := --set lattice.spacing=$(res_dx_quarter) --set sph.smoothing_length=$(res_h_quarter)
-# Variants of the choices of MODEL.md (Sects. 3-4), measured in docs/outcome.md.
+# Variants of the choices of docs/model.md (Sects. 3-4), measured in docs/outcome.md.
 var_set_default      :=
 var_set_noswitch     := --set sph.av_switch=none
 var_set_lagged       := --set sph.av_switch=balsara_lagged

@@ -1,5 +1,5 @@
 // collide: integrates a particle file in time with the solid-body SPH of
-// MODEL.md Sects. 1-4 and writes the final state in the same format, with
+// docs/model.md Sects. 1-4 and writes the final state in the same format, with
 // the step log (/log), the fragment census (/census) and run facts (/run).
 #include <filesystem>
 #include <cmath>

@@ -1,4 +1,4 @@
-// fof: friends-of-friends fragments and their catalogue (MODEL.md Sect. 6).
+// fof: friends-of-friends fragments and their catalogue (docs/model.md Sect. 6).
 // Writes the input's particles with /particles/fragment and the catalogue
 // in /fragments (docs/fof-fourpop.md).
 #include <omp.h>

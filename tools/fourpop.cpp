@@ -1,4 +1,4 @@
-// fourpop: the four-population model of a fof output (MODEL.md Sect. 6,
+// fourpop: the four-population model of a fof output (docs/model.md Sect. 6,
 // paper Sect. 4): population masses and energies, the power-law fit of
 // Eq. 11, the outcome class; a file of its own and the rows of the paper's
 // Tables 2 and 3 on stdout (docs/fof-fourpop.md).

@@ -1,4 +1,4 @@
-// mkgrid: target and projectile as lattice spheres (MODEL.md Sect. 5), or
+// mkgrid: target and projectile as lattice spheres (docs/model.md Sect. 5), or
 // the validation geometries (a sphere, a box, two rings).
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // seedclumps: Gaussian filling-factor inhomogeneity in clumps of radius R_c
-// (paper Sect. 3.3, MODEL.md Sect. 5). Reports the FWHM-derived width of the
+// (paper Sect. 3.3, docs/model.md Sect. 5). Reports the FWHM-derived width of the
 // result beside the algorithmic phi_sigma (the paper's Table 1).
 #include <cstdio>
 

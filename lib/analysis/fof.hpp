@@ -1,4 +1,4 @@
-// Friends-of-friends fragment finder (MODEL.md Sect. 6; paper Sect. 2:
+// Friends-of-friends fragment finder (docs/model.md Sect. 6; paper Sect. 2:
 // "two fragments are separate once their particles no longer interact").
 //
 // Two particles are friends when their distance is strictly below the

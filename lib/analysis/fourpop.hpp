@@ -1,5 +1,5 @@
 // The four-population model (Geretshauser et al. 2011, A&A 531, A166;
-// paper Sect. 4; MODEL.md Sect. 6): population 1 = the most massive
+// paper Sect. 4; docs/model.md Sect. 6): population 1 = the most massive
 // fragment, 2 = the second most massive, pw = every other fragment of two
 // or more particles, sr = every other single-particle fragment. Each is
 // described by its mass, kinetic energy (lab frame: translational +

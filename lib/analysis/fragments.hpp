@@ -1,4 +1,4 @@
-// The fragment catalogue (MODEL.md Sect. 6): per fragment its particle
+// The fragment catalogue (docs/model.md Sect. 6): per fragment its particle
 // count N, mass M, centre of mass R, velocity V, mass-weighted mean filling
 // factor phi = rho / rho_s, and its kinetic energy in the lab frame split into
 //   translational  E_t = M V^2 / 2,

@@ -1,5 +1,5 @@
 // The cumulative mass distribution of the power-law population and its fit
-// (paper Eq. 11, MODEL.md Sect. 6):
+// (paper Eq. 11, docs/model.md Sect. 6):
 //   m_cum(m) / m_pw = (m / (mu m_pw))^kappa,
 // one point per distinct pw mass m (masses within a relative 1e-9 of each
 // other are one): x = m / m_pw, y = (total mass of the pw fragments of mass

@@ -1,4 +1,4 @@
-// Neighbour search in O(N) on an unbounded domain (MODEL.md Sect. 4):
+// Neighbour search in O(N) on an unbounded domain (docs/model.md Sect. 4):
 // particles are binned into cubic cells whose integer coordinates are packed
 // into a 63-bit key (21 bits an axis, wrapping), sorted by key, and found
 // through an open-addressing hash table. Memory grows with the number of

@@ -1,4 +1,4 @@
-// Error types shared by all tools (CONVENTIONS.md "Every program"):
+// Error types shared by all tools (docs/model.md Sect. 10):
 // a failed run prints `tool: error: <what> (<where>)` and exits 1,
 // a usage error exits 2, an interrupted run 128 + the signal, a planned
 // stop 0 (docs/exit-status.md).

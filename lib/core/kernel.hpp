@@ -1,5 +1,5 @@
 // The cubic B-spline kernel (Monaghan & Lattanzio 1985) with its support
-// radius equal to the smoothing length h (MODEL.md Sect. 4, choice):
+// radius equal to the smoothing length h (docs/model.md Sect. 4, choice):
 //   W(r, h) = 8/(pi h^3) w(r/h),
 //   w(q) = 1 - 6 q^2 + 6 q^3 (q <= 1/2), 2 (1 - q)^3 (1/2 < q <= 1), 0 beyond.
 #pragma once

@@ -1,4 +1,4 @@
-// The particle set, structure-of-arrays (CONVENTIONS.md "The particle file").
+// The particle set, structure-of-arrays (docs/model.md Sect. 11).
 #pragma once
 #include <array>
 #include <cstddef>
@@ -17,7 +17,7 @@ struct Particles {
   std::array<std::vector<double>, 3> vel;  // v [m/s]
   std::vector<double> mass;          // m [kg]
   std::vector<double> density;       // rho [kg/m^3]
-  std::vector<double> phi0;          // reference filling factor (MODEL.md Sect. 2)
+  std::vector<double> phi0;          // reference filling factor (docs/model.md Sect. 2)
   std::array<std::vector<double>, 6> stress;  // deviatoric S [Pa]
   std::vector<std::int64_t> clump;   // seedclumps' clump index, -1: none
   std::vector<std::int64_t> fragment;  // fof's fragment index (empty before fof)

@@ -1,4 +1,4 @@
-// Progress on stderr (CONVENTIONS.md): a bar with simulated time, step, dt
+// Progress on stderr (docs/model.md Sect. 10): a bar with simulated time, step, dt
 // and the estimated time left on a terminal; a line every few seconds when
 // stderr is not a terminal; nothing with --quiet.
 #pragma once

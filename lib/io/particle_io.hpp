@@ -1,4 +1,4 @@
-// The particle file (CONVENTIONS.md; layout in docs/file-format.md):
+// The particle file (docs/model.md Sect. 11; layout in docs/file-format.md):
 // reading with validation, atomic writing, the XDMF sidecar.
 #pragma once
 #include <functional>

@@ -1,5 +1,5 @@
 // Gaussian filling-factor inhomogeneity in clumps (paper Sect. 3.3,
-// MODEL.md Sect. 5). Starting from a homogeneous body: take the particles
+// docs/model.md Sect. 5). Starting from a homogeneous body: take the particles
 // in a random order; each one not yet in a clump seeds a new clump k with
 // phi~ = phi + phi_sigma z_k, z_k standard normal, which every particle of the
 // same body within R_c that is not yet in a clump takes. Masses stay;

@@ -72,7 +72,7 @@ Particles build_bodies(const Scene& scene) {
   const double phi_i = scene.real("material.phi_i");
   const double rho_s = scene.real("material.rho_s");
   BodyState s;
-  s.mass = phi_i * rho_s * dx * dx * dx;  // m = phi_i rho_s dx^3 (MODEL.md Sect. 5)
+  s.mass = phi_i * rho_s * dx * dx * dx;  // m = phi_i rho_s dx^3 (docs/model.md Sect. 5)
   s.density = phi_i * rho_s;
   s.phi0 = phi_i;
 

@@ -1,4 +1,4 @@
-// Bodies on a simple cubic lattice (MODEL.md Sect. 5, paper Sect. 4).
+// Bodies on a simple cubic lattice (docs/model.md Sect. 5, paper Sect. 4).
 #pragma once
 #include <array>
 #include <cstddef>

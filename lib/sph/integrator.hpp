@@ -1,4 +1,4 @@
-// Second-order time integration (MODEL.md Sect. 4) with an adaptive step,
+// Second-order time integration (docs/model.md Sect. 4) with an adaptive step,
 //   dt = min_a( C h / max(signal_a, |v_a - v_cm|) , F sqrt(h / |a_a|) ),
 //   dt <= dt_max,
 // chosen from the rates at the start of the step. Two schemes
@@ -16,7 +16,7 @@
 //             commit has already limited (measured: docs/accuracy.md).
 //   heun      Heun's predictor-corrector, two force evaluations a step.
 // The plastic state is committed once per step on the end-of-step state
-// (MODEL.md Sect. 2, choice; integrator.plastic_update = "stage" also commits
+// (docs/model.md Sect. 2, choice; integrator.plastic_update = "stage" also commits
 // the state the rates are evaluated on). The particles are re-sorted by cell
 // at every evaluation that starts a step.
 #pragma once

@@ -1,4 +1,4 @@
-// The SiO2 dust of MODEL.md Sect. 1 (paper Eqs. 5-8) and the hydrostatic
+// The SiO2 dust of docs/model.md Sect. 1 (paper Eqs. 5-8) and the hydrostatic
 // pressure with memory of Sect. 2 (paper Eq. 9). SI units throughout.
 #pragma once
 #include <cmath>
@@ -21,7 +21,7 @@ struct PorousParams {
   static PorousParams from(const Scene& s);  // checks phi_min + epsilon < phi_max
 };
 
-// Result of the plastic update of MODEL.md Sect. 2.
+// Result of the plastic update of docs/model.md Sect. 2.
 enum class Regime { Elastic = 0, Compaction = 1, Tension = 2 };
 
 class PorousMaterial {
@@ -38,7 +38,7 @@ class PorousMaterial {
     return p_.K0 * xn;
   }
   double shear_modulus(double phi) const { return p_.shear_ratio * bulk_modulus(phi); }
-  // Sigma(phi) (paper Eq. 6, with the extensions of MODEL.md Sect. 1)
+  // Sigma(phi) (paper Eq. 6, with the extensions of docs/model.md Sect. 1)
   double compressive_strength(double phi) const {
     if (phi >= p_.phi_max) return std::numeric_limits<double>::infinity();
     double f = std::max(phi, p_.phi_min + p_.epsilon);
@@ -52,7 +52,7 @@ class PorousMaterial {
   };
   Strengths strengths(double phi) const { return {compressive_strength(phi), tensile_strength(phi)}; }
   // dSigma/dphi and dT/dphi [Pa]: the derivatives of paper Eqs. 6 and 7, the
-  // slopes of the plastic paths of Eq. 9 (MODEL.md Sects. 1-2).
+  // slopes of the plastic paths of Eq. 9 (docs/model.md Sects. 1-2).
   double compressive_slope(double phi) const {
     if (phi >= p_.phi_max) return std::numeric_limits<double>::infinity();
     if (phi <= p_.phi_min + p_.epsilon) return 0.0;
@@ -65,7 +65,7 @@ class PorousMaterial {
   static double shear_strength(const Strengths& s) { return std::sqrt(s.sigma * -s.tension); }
 
   // Pressure inside a step: the elastic trial from the committed phi0,
-  // limited to [T(phi), Sigma(phi)] when plastic (MODEL.md Sect. 2, choice).
+  // limited to [T(phi), Sigma(phi)] when plastic (docs/model.md Sect. 2, choice).
   // `path`, if given, says which branch of Eq. 9 the pressure is on.
   double pressure(double phi, double phi0, bool plastic, Regime* path = nullptr) const {
     if (!plastic) return pressure(phi, phi0, nullptr, path);

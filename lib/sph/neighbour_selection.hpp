@@ -1,4 +1,4 @@
-// The neighbour selection of the gather loops (MODEL.md Sect. 4): for each
+// The neighbour selection of the gather loops (docs/model.md Sect. 4): for each
 // particle, the particles of the block of cells around its cell that lie
 // closer than the support h, in a fixed candidate order, so that every sum
 // over them is the same bits for any number of threads and any particle

@@ -1,4 +1,4 @@
-// The material laws as the SPH loop sees them (MODEL.md Sects. 1-3): one
+// The material laws as the SPH loop sees them (docs/model.md Sects. 1-3): one
 // small policy class each, chosen once at start-up so that the per-pair loop
 // has no branch on the material.
 #pragma once
@@ -48,16 +48,16 @@ struct ConstitutiveState {
   double shear_strength; // Y(phi) [Pa] of the von Mises limiter (infinite without one)
 };
 
-// The von Mises limiter S <- f S (MODEL.md Sect. 3). The paper's form,
+// The von Mises limiter S <- f S (docs/model.md Sect. 3). The paper's form,
 // f = Y^2/(3 J2), pulls a yielded state inside the yield surface; the
 // square-root form, f = Y/sqrt(3 J2), returns it onto the surface (the
 // usual radial return). The paper's form is the default; the other is a
 // measured alternative (docs/outcome.md).
 enum class YieldLimiter { Paper, SquareRoot };
 
-// The porosity model: p from Eq. 9 with the committed phi0 (MODEL.md Sect. 2).
+// The porosity model: p from Eq. 9 with the committed phi0 (docs/model.md Sect. 2).
 // The sound speed of the artificial viscosity: the elastic bulk speed
-// sqrt(K(phi)/rho) everywhere (MODEL.md Sect. 4), or, where the elastic trial
+// sqrt(K(phi)/rho) everywhere (docs/model.md Sect. 4), or, where the elastic trial
 // has left [T, Sigma] and the particle moves on a plastic path of Eq. 9, the
 // speed of that path, sqrt(dp/drho) = sqrt(|dSigma/dphi| / rho_s) (or dT/dphi):
 // the speed at which a compaction or tension wave actually runs.
@@ -82,7 +82,7 @@ struct PorousLaw {
   ViscositySpeed av_speed = ViscositySpeed::Bulk;
   bool memory_gate = false, stored_modulus = false;
   bool has_history() const { return memory_gate || stored_modulus; }
-  // The history arrays' start (MODEL.md Sect. 2): the critical densities of
+  // The history arrays' start (docs/model.md Sect. 2): the critical densities of
   // each particle's elastic window, rho_c+- = phi_c+-(phi0) rho_s, and K(phi0).
   void init_history(Particles& p) const {
     const std::size_t n = p.size();
@@ -151,7 +151,7 @@ struct PorousLaw {
     return f < 1.0 || regime != Regime::Elastic;
   }
   // The elastic energies (above) of a particle: the bulk one on the elastic
-  // line of Eq. 9 through phi0, with K(phi0) (MODEL.md Sect. 2), the shear
+  // line of Eq. 9 through phi0, with K(phi0) (docs/model.md Sect. 2), the shear
   // one with mu = K(phi)/2 of the current phi (Sect. 1) or of the stored K.
   double bulk_energy_at(const Particles& p, std::size_t a) const {
     return elastic_line_energy(p.mass[a], material.bulk_modulus(p.phi0[a]), p.density[a], p.phi0[a] * rho_s);
@@ -161,7 +161,7 @@ struct PorousLaw {
     const double mu = material.params().shear_ratio * k;
     return mu > 0 ? p.mass[a] / (4.0 * p.density[a] * mu) : 0.0;
   }
-  // The von Mises factor f of S (MODEL.md Sect. 3; 1 inside the yield
+  // The von Mises factor f of S (docs/model.md Sect. 3; 1 inside the yield
   // surface), given Y = sqrt(Sigma(phi) |T(phi)|) of the current phi
   // (ConstitutiveState::shear_strength, paper Eq. 8).
   double yield_factor(double y, const double* S) const {

@@ -1,4 +1,4 @@
-// What every program shares (CONVENTIONS.md "Every program"): the command
+// What every program shares (docs/model.md Sect. 10): the command
 // line (--config, --set, -o, --force, --quiet, --help, --version), the
 // effective scene, error reporting and exit codes, provenance records.
 #pragma once

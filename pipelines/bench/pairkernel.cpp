@@ -3,7 +3,7 @@
 // double precision: for every particle a and every neighbour b within the
 // support h, the cubic-spline gradient, continuity, the velocity gradient
 // (3 x 3), the momentum rate with (sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I)
-// . grad W and the Monaghan-Gingold viscosity (MODEL.md Sect. 4). The
+// . grad W and the Monaghan-Gingold viscosity (docs/model.md Sect. 4). The
 // neighbour list (CSR) is built once and not timed; the best of `repeats`
 // passes is reported.
 //   pairkernel [n_side] [h/dx] [repeats]     (default 66 3.75 5)

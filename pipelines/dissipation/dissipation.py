@@ -5,7 +5,7 @@ For each run (a collide output with snapshots) and each of its snapshots:
   E_int    the kinetic energy in the centre-of-mass frame [J]
            (sum m |v - v_cm|^2 / 2; the motion left to pull the body apart)
   div, curl  the particle means of |div v| and |curl v| [1/s], from the raw
-           SPH velocity gradient of MODEL.md Sect. 4 (cubic spline of
+           SPH velocity gradient of docs/model.md Sect. 4 (cubic spline of
            support h, V_b = m_b / rho_b), as collide's Balsara pass sums them
   f_div    Balsara's factor f = |div v| / (|div v| + |curl v|) averaged with
            the weight |div v|, i.e. where the viscosity could act (collide's
@@ -43,7 +43,7 @@ def velocity_gradient_measures(p):
     d = x[i] - x[j]
     r = np.linalg.norm(d, axis=1)
     q = r / h
-    # the cubic spline of support h (MODEL.md Sect. 4, lib/core/kernel.hpp; Monaghan & Lattanzio 1985):
+    # the cubic spline of support h (docs/model.md Sect. 4, lib/core/kernel.hpp; Monaghan & Lattanzio 1985):
     # W = 8/(pi h^3) (1 - 6q^2 + 6q^3) for q <= 1/2, 8/(pi h^3) 2 (1 - q)^3 below 1; grad_a W_ab = F x_ab
     dwdq = np.where(q < 0.5, 18 * q**2 - 12 * q, -6 * (1 - q) ** 2) * 8 / (np.pi * h**3)
     F = dwdq / (h * r)

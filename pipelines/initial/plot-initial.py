@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import dustsph  # noqa: E402
-from dustsph.paper import RHO_S  # noqa: E402  (matrix density [kg/m^3], MODEL.md Sect. 1)
+from dustsph.paper import RHO_S  # noqa: E402  (matrix density [kg/m^3], docs/model.md Sect. 1)
 from dustsph.plot import pyplot  # noqa: E402
 
 plt = pyplot()

@@ -63,7 +63,7 @@ def main():
            "fourpop. The paper (Table 2) finds m1/m_tot = 1.00 at 10 m/s (sticking) and 0.54 at 12.5 m/s "
            "(fragmentation) at full resolution.", "",
            "Made by `make -C pipelines outcome` (variables OUT_RES, OUT_V, OUT_T_END, OUT_DT, OUT_VARIANTS). "
-           "A run is named resolution_speed_variant; the variants of MODEL.md's choices:", ""]
+           "A run is named resolution_speed_variant; the variants of the choices of docs/model.md Sect. 8:", ""]
     out += ["- `%s`: %s" % v for v in VARIANTS]
     if args.threshold and os.path.exists(args.threshold):
         out += ["", "## The default model's threshold", "",

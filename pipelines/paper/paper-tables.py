@@ -76,7 +76,7 @@ def write_csv(path, cols, rows, res):
 
 
 # ---------------------------------------------------------------------------
-# The findings (MODEL.md Sect. 7), each a test on a table {(sigma, v0): {q: value}}
+# The findings (docs/model.md Sect. 7), each a test on a table {(sigma, v0): {q: value}}
 # applied alike to our means and to the paper's numbers.
 # ---------------------------------------------------------------------------
 
@@ -411,7 +411,7 @@ def main():
     w("")
 
     # --- the findings
-    w("## The paper's five findings (MODEL.md Sect. 7), tested\n")
+    w("## The paper's five findings (docs/model.md Sect. 7), tested\n")
     w("Each finding is turned into checks on the numbers (per speed: Spearman's rank correlation rho "
       "of the quantity against phi_sigma must be at least 0.5 in size and of the claimed sign, and the last value must "
       "differ from the first in that direction by at least 5 %% of the larger and at least 0.1 %% of the total mass "

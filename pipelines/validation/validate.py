@@ -70,7 +70,7 @@ def kinetic(d):
     return 0.5 * float(np.sum(d["mass"] * np.sum(d["velocity"] ** 2, axis=1)))
 
 
-# ----------------------------------------------------------------------------- material (MODEL.md Sect. 1-2)
+# ----------------------------------------------------------------------------- material (docs/model.md Sect. 1-2)
 class Dust:
     def __init__(self, scene):
         m = scene["material"]

@@ -220,7 +220,7 @@ def scene_value(parameters, key, default=None):
 
 
 def rho_s(parameters):
-    """material.rho_s of the scene (MODEL.md Sect. 1; 2000 kg/m^3 by default)."""
+    """material.rho_s of the scene (docs/model.md Sect. 1; 2000 kg/m^3 by default)."""
     return float(scene_value(parameters, "material.rho_s", 2000.0))
 
 

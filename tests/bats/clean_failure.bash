@@ -1,4 +1,4 @@
-# Assertions on a failed run (CONVENTIONS.md "Every program"): the exit
+# Assertions on a failed run (docs/model.md Sect. 10): the exit
 # status, `tool: error:` on stderr, and no output, sidecar or temporary file
 # left behind. Use after `run --separate-stderr`.
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # collide end to end: conservation, determinism, exact resume, the guards,
-# and bad input (CONVENTIONS.md; the collide issue's list).
+# and bad input (docs/model.md Sect. 10; the collide issue's list).
 load common
 load clean_failure
 bats_require_minimum_version 1.5.0

@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # fof end to end: the fragments and catalogue it writes, the link rule,
-# determinism, and every bad input (CONVENTIONS.md "Every program").
+# determinism, and every bad input (docs/model.md Sect. 10).
 load common
 load clean_failure
 load fragments_input

@@ -1,6 +1,6 @@
 // The block of the SPH unit tests: an n_side^3 cube of the paper's dust
 // (phi = 0.35, rho_s = 2000 kg/m^3) on a 1 mm lattice centred on the origin,
-// with h = 3.75 dx as in the paper scene (MODEL.md Sects. 1 and 4).
+// with h = 3.75 dx as in the paper scene (docs/model.md Sects. 1 and 4).
 #pragma once
 #include "lattice.hpp"
 #include "particles.hpp"

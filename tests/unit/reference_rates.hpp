@@ -1,4 +1,4 @@
-// A brute-force reference of the SPH rates (MODEL.md Sect. 4), written from
+// A brute-force reference of the SPH rates (docs/model.md Sect. 4), written from
 // the formulas and independent of lib/sph/sph_rates.hpp: every pair (a, b) with
 // r_ab < h, no cells, no SIMD, no precomputed sigma/rho^2. The caller gives
 // each particle's constitutive values (pressure, sound speeds, shear
@@ -33,7 +33,7 @@ struct ReferenceRates {
   std::vector<std::array<double, 9>> G;  // (grad v)_a, row-major dv_i/dx_j
 };
 
-// The cubic spline of MODEL.md Sect. 4 with support h:
+// The cubic spline of docs/model.md Sect. 4 with support h:
 // W = 8/(pi h^3) w(q), w = 1 - 6q^2 + 6q^3 (q <= 1/2), 2 (1 - q)^3 (q <= 1).
 inline double ref_w(double r, double h) {
   const double q = r / h, c = 8.0 / (M_PI * h * h * h);
@@ -111,7 +111,7 @@ inline ReferenceRates reference_rates(const dustsph::Particles& p, const Referen
     // continuity: d rho_a/dt = rho_a sum_b V_b v_ab . grad W_ab = -rho_a tr(grad v)_a
     const double tr = G[0][0] + G[1][1] + G[2][2];
     out.drho[a] = -p.density[a] * tr;
-    // Jaumann rate (MODEL.md Sect. 3): 2 mu (D - tr D I/3) + W S - S W, with
+    // Jaumann rate (docs/model.md Sect. 3): 2 mu (D - tr D I/3) + W S - S W, with
     // D = (G + G^T)/2, W = (G - G^T)/2, the matrix products written out.
     double Sm[3][3];
     for (int i = 0; i < 3; ++i)

@@ -1,5 +1,5 @@
 // The hashed cell list (lib/core/cell_grid.*): the neighbour pairs it yields equal
-// a brute-force O(N^2) search, on an unbounded domain (MODEL.md Sect. 4).
+// a brute-force O(N^2) search, on an unbounded domain (docs/model.md Sect. 4).
 #include <gtest/gtest.h>
 
 #include <algorithm>

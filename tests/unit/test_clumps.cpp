@@ -1,4 +1,4 @@
-// The clump pattern (lib/setup/clumps.*, paper Sect. 3.3, MODEL.md Sect. 5): one
+// The clump pattern (lib/setup/clumps.*, paper Sect. 3.3, docs/model.md Sect. 5): one
 // seed, one pattern for every phi_sigma; every particle in one clump within
 // R_c of its seed; the out-of-range policies; the spread measures.
 #include <gtest/gtest.h>

@@ -85,7 +85,7 @@ TEST(Conventions, MemoryGatedResetOnlyBeyondTheLastYield) {
   law.memory_gate = true;
   const double phi0 = 0.35;
   const double rho_c_plus = law.material.phi_c_plus(phi0) * kRhoS;
-  EXPECT_NEAR(rho_c_plus / kRhoS, 0.350688, 1e-6);  // MODEL.md Sect. 2
+  EXPECT_NEAR(rho_c_plus / kRhoS, 0.350688, 1e-6);  // docs/model.md Sect. 2
   double S[6] = {0, 0, 0, 0, 0, 0};
   // Beyond rho_c+: reset, and rho_c+ moves to the current density.
   double ref = phi0, cp = rho_c_plus, cm = 689.0;
@@ -131,7 +131,7 @@ TEST(Conventions, StoredModulusSetsShearModulusAndSoundSpeed) {
   EXPECT_DOUBLE_EQ(st.shear_modulus, 0.5 * k_stored);
   EXPECT_DOUBLE_EQ(st.bulk_speed, std::sqrt(k_stored / rho));
   const ConstitutiveState now = law.evaluate(rho, 0.40);
-  EXPECT_NEAR(now.shear_modulus, 0.5 * 2.2756e5, 1e-4 * 0.5 * 2.2756e5);  // K(0.4), MODEL.md Sect. 1
+  EXPECT_NEAR(now.shear_modulus, 0.5 * 2.2756e5, 1e-4 * 0.5 * 2.2756e5);  // K(0.4), docs/model.md Sect. 1
   double S[6] = {0, 0, 0, 0, 0, 0}, ref = 0.35, k = k_stored;
   law.commit(0.36 * kRhoS, ref, S, nullptr, nullptr, nullptr, &k);
   EXPECT_DOUBLE_EQ(k, law.material.bulk_modulus(0.36));

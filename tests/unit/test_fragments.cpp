@@ -1,5 +1,5 @@
 // The fragment catalogue: the energy split E_t + E_r + E_l = sum m v^2 / 2
-// (MODEL.md Sect. 6) on a rigidly rotating blob, single particles, pairs,
+// (docs/model.md Sect. 6) on a rigidly rotating blob, single particles, pairs,
 // collinear fragments and random fragments; the other columns.
 #include <gtest/gtest.h>
 #include <omp.h>

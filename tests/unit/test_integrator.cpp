@@ -1,4 +1,4 @@
-// The time integration (lib/sph/integrator.*, MODEL.md Sect. 4 "Time
+// The time integration (lib/sph/integrator.*, docs/model.md Sect. 4 "Time
 // integration"): the leapfrog and Heun's scheme are second order on a
 // harmonic oscillator, the leapfrog keeps its energy bounded, and the
 // adaptive step dt = min(C h / max(signal, |v - v_cm|), F sqrt(h/|a|), dt_max)

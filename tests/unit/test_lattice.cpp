@@ -1,4 +1,4 @@
-// The lattice bodies (lib/setup/lattice.*, MODEL.md Sect. 5): the paper scene's
+// The lattice bodies (lib/setup/lattice.*, docs/model.md Sect. 5): the paper scene's
 // particle counts and mass, the gap between the bodies, the impact
 // parameter, and the box and ring geometries.
 #include <gtest/gtest.h>
@@ -68,7 +68,7 @@ TEST(Lattice, PaperSceneCountsAndMass) {
   // Within 0.1% of the paper's 238,238 and 51,477 (Sect. 4).
   EXPECT_LT(std::abs(double(nt) - 238238.0) / 238238.0, 1e-3);
   EXPECT_LT(std::abs(double(np) - 51477.0) / 51477.0, 1e-3);
-  // m = phi_i rho_s dx^3 = 1.2303e-5 kg (MODEL.md Sect. 5).
+  // m = phi_i rho_s dx^3 = 1.2303e-5 kg (docs/model.md Sect. 5).
   for (double m : p.mass) ASSERT_NEAR(m, 1.2303e-5, 1e-9);
   EXPECT_DOUBLE_EQ(p.mass[0], 0.35 * 2000 * std::pow(2.6e-3, 3));
   for (std::size_t i = 0; i < p.size(); ++i) {

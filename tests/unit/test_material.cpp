@@ -1,4 +1,4 @@
-// The material model against the reference table of MODEL.md Sect. 1 and the
+// The material model against the reference table of docs/model.md Sect. 1 and the
 // critical filling factors of Sect. 2 (relative 1e-4).
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ TEST(Material, SigmaInfiniteAtPhiMax) {
 }
 
 TEST(Material, SoundSpeeds) {
-  // MODEL.md Sect. 1: 13.8 and 17.8 m/s at 0.35; 28.7 and 37.0 m/s at 0.57.
+  // docs/model.md Sect. 1: 13.8 and 17.8 m/s at 0.35; 28.7 and 37.0 m/s at 0.57.
   PorousMaterial m{PorousParams{}};
   auto bulk = [&](double phi) { return std::sqrt(m.bulk_modulus(phi) / (phi * 2000)); };
   auto lon = [&](double phi) {
@@ -86,7 +86,7 @@ TEST(Material, TensionRarefiesPermanently) {
   double p = m.commit(phi, phi0, r);
   EXPECT_EQ(r, Regime::Tension);
   EXPECT_DOUBLE_EQ(p, m.tensile_strength(phi));
-  EXPECT_GT(phi0, phi);  // MODEL.md Sect. 2: phi0 > phi
+  EXPECT_GT(phi0, phi);  // docs/model.md Sect. 2: phi0 > phi
   EXPECT_LT(phi0, 0.35);
   EXPECT_NEAR(m.bulk_modulus(phi0) * (phi / phi0 - 1), m.tensile_strength(phi), 1e-9 * std::abs(p));
 }
@@ -98,7 +98,7 @@ TEST(Material, StagePressureIsClamped) {
   EXPECT_NEAR(m.pressure(0.40, 0.35, false), m.bulk_modulus(0.35) * (0.40 / 0.35 - 1), 1e-6);
 }
 
-// The von Mises limiter of MODEL.md Sect. 3 on a pure shear S_xy = s with
+// The von Mises limiter of docs/model.md Sect. 3 on a pure shear S_xy = s with
 // J2 = s^2 = 4 Y^2 / 3 at phi 0.35 (Y = 735.34 Pa): the paper's form scales S
 // by Y^2/(3 J2) = 1/4, leaving J2 = Y^2/12; the square-root form scales by 1/2,
 // leaving J2 = Y^2/3 (on the yield surface). Below the surface neither acts.
@@ -132,6 +132,6 @@ TEST(Material, PlasticPathSlopesMatchFiniteDifferences) {
   EXPECT_EQ(m.compressive_slope(0.1), 0.0);
   EXPECT_TRUE(std::isinf(m.compressive_slope(0.58)));
   // At phi = 0.35 the compaction path is slow: sqrt(Sigma'/rho_s) about 1.2 m/s
-  // against the elastic bulk speed of 13.8 m/s (MODEL.md Sect. 1).
+  // against the elastic bulk speed of 13.8 m/s (docs/model.md Sect. 1).
   EXPECT_NEAR(std::sqrt(m.compressive_slope(0.35) / 2000.0), 1.23, 0.01);
 }

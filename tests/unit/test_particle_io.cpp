@@ -1,6 +1,6 @@
 // The particle file (lib/io/particle_io.*): a bit-exact round trip of every
 // field and attribute, and each validation error of read_particle_file
-// (CONVENTIONS.md "The particle file", docs/file-format.md).
+// (docs/model.md Sect. 11, docs/file-format.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
-// The pair loop with the porous material (PorousLaw, MODEL.md Sects. 1-4)
+// The pair loop with the porous material (PorousLaw, docs/model.md Sects. 1-4)
 // against a hand computation for five particles: the pressure of each from
 // paper Eqs. 5-7 and 9 written out here (one particle on each branch of
-// Eq. 9), the rates from the SPH sums of MODEL.md Sect. 4 by brute force
+// Eq. 9), the rates from the SPH sums of docs/model.md Sect. 4 by brute force
 // (reference_rates.hpp). The artificial viscosity alone (the production
 // scene's terms: the vector pair loop where the build has AVX-512), then
 // with the artificial stress and XSPH (the generic loop); and the solver
@@ -26,7 +26,7 @@ namespace {
 
 constexpr double kH = 3.75e-3, kDx = 1e-3, kRhoS = 2000;
 
-// MODEL.md Sect. 1, the paper's constants.
+// docs/model.md Sect. 1, the paper's constants.
 double K(double phi) { return 4.5e3 * std::pow(phi / 0.15, 4); }  // Eq. 5
 double Sigma(double phi) {                                          // Eq. 6
   const double f = std::max(phi, 0.12 + 0.005);
@@ -36,7 +36,7 @@ double T(double phi) { return -std::pow(10.0, 2.8 + 1.48 * phi); }  // Eq. 7
 
 enum Branch { kElastic, kCompaction, kTension };
 
-// Eq. 9 with the committed phi0 (MODEL.md Sect. 2): the elastic trial
+// Eq. 9 with the committed phi0 (docs/model.md Sect. 2): the elastic trial
 // K(phi0) (phi/phi0 - 1), limited to [T(phi), Sigma(phi)].
 double pressure(double phi, double phi0, Branch* branch) {
   const double p = K(phi0) * (phi / phi0 - 1);
@@ -68,7 +68,7 @@ Particles five(bool diagonal_stress) {
   return p;
 }
 
-// The hand values of each particle (MODEL.md Sects. 1-2): p from Eq. 9,
+// The hand values of each particle (docs/model.md Sects. 1-2): p from Eq. 9,
 // mu = K(phi)/2, c = sqrt(K(phi)/rho), c_L = sqrt((K + 4 mu/3)/rho).
 ReferenceInputs hand_inputs(const Particles& p, std::vector<Branch>& branch) {
   ReferenceInputs in;
@@ -232,7 +232,7 @@ TEST(PorousRates, TheSceneBuildsThePorousSolverAndItsCommit) {
   Rates r;
   solver->rates(p, grid, r);
   expect_rates(r, reference_rates(p, in, rp), false);
-  // The commit (MODEL.md Sect. 2): a particle past Sigma gets the phi0 of
+  // The commit (docs/model.md Sect. 2): a particle past Sigma gets the phi0 of
   // the elastic line through (phi, Sigma(phi)), phi0 = phi / (1 + Sigma/K(phi0));
   // one past T the phi0 of the line through (phi, T(phi)), above phi
   // (permanent rarefaction); the elastic ones keep theirs, and S (inside the

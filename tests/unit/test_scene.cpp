@@ -1,5 +1,5 @@
 // Scene files (lib/core/scene.*): strictness, --set, precedence and the
-// round trip of the effective parameters (CONVENTIONS.md "Every program").
+// round trip of the effective parameters (docs/model.md Sect. 10).
 #include <gtest/gtest.h>
 
 #include <cstdio>

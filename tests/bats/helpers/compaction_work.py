@@ -2,7 +2,7 @@
 
 For every particle of the run's output, the pressure's work along the path
 of Eq. 9 from its initial filling factor phi_i to its final phi (the elastic
-line of K(phi_i) up to Sigma, then p = Sigma(phi); MODEL.md Sects. 1-2),
+line of K(phi_i) up to Sigma, then p = Sigma(phi); docs/model.md Sects. 1-2),
   W_a = int p(phi) dV,  dV = -m / (rho_s phi^2) dphi,
 less the bulk elastic energy it still stores at the end (its elastic line
 through the final phi0), summed over the particles that compacted, is the
@@ -18,7 +18,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "python"))
 import dustsph  # noqa: E402
 
-# MODEL.md Sect. 1, the paper's constants (Eqs. 5-6)
+# docs/model.md Sect. 1, the paper's constants (Eqs. 5-6)
 RHO_S, K0, PHI_RBD, GAMMA = 2000.0, 4.5e3, 0.15, 4.0
 P_M, DELTA, PHI_MIN, PHI_MAX, EPS = 260.0, 0.58, 0.12, 0.58, 0.005
 
