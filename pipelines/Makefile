@@ -45,7 +45,7 @@ all: initial
 # Initial conditions: the paper's Table 1, Fig. 1 and Fig. 2 (mkgrid, seedclumps)
 # ==============================================================================
 # The paper scene (pipelines/scenes/paper.toml), then seedclumps with seed 1
-# for phi_sigma = 0 ... 0.05: one clump pattern, six contrasts (MODEL.md Sect. 5).
+# for phi_sigma = 0 ... 0.05: one clump pattern, six contrasts (docs/model.md Sect. 5).
 
 IC_DIR    := $(RUNS)/initial
 IC_SIGMAS := 0.00 0.01 0.02 0.03 0.04 0.05
@@ -169,6 +169,7 @@ $(VAL_DIR)/compaction.json: $(VAL)/compaction.toml $(BIN)/mkgrid $(BIN)/collide
 include paper.mk
 include outcome.mk
 include threshold.mk
+include ensemble.mk
 include dissipation.mk
 include energy.mk
 include bench.mk

@@ -257,8 +257,11 @@ $(DOCS)/outcome/threshold_bodies.csv: $(TH_ALL:%/threshold.csv=%/bodies.csv)
 TH_TABLES := $(addprefix $(DOCS)/outcome/,threshold.csv threshold_candidates.csv threshold_runs.csv threshold_bodies.csv)
 th_report = $(PY) $(ROOT)/pipelines/threshold/threshold-report.py --out $(DOCS)/outcome/threshold.md \
   --figure $(DOCS)/figures/threshold.png --notes threshold_notes.md --default $(word 1,$(TH_TABLES)) \
-  --candidates $(word 2,$(TH_TABLES)) --runs $(word 3,$(TH_TABLES)) --bodies $(word 4,$(TH_TABLES))
-$(DOCS)/outcome/threshold.md: $(TH_TABLES) $(ROOT)/pipelines/threshold/threshold-report.py threshold_notes.md
+  --candidates $(word 2,$(TH_TABLES)) --runs $(word 3,$(TH_TABLES)) --bodies $(word 4,$(TH_TABLES)) \
+  $(if $(wildcard $(DOCS)/outcome/ensemble.csv),--ensemble $(DOCS)/outcome/ensemble.csv \
+    --ensemble-figure $(DOCS)/figures/threshold_probability.png --ensemble-notes ensemble_notes.md)
+$(DOCS)/outcome/threshold.md: $(TH_TABLES) $(ROOT)/pipelines/threshold/threshold-report.py threshold_notes.md \
+    $(wildcard $(DOCS)/outcome/ensemble.csv ensemble_notes.md)
 	$(th_report)
 .PHONY: threshold-report
 threshold-report:

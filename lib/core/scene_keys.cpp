@@ -1,6 +1,6 @@
 // The table of every scene key: type, default, range, unit and meaning.
 // docs/scenes.md is generated from this table (`bin/mkgrid --list-keys`).
-// Material defaults are MODEL.md Sect. 1; the paper scene is Sect. 5.
+// Material defaults are docs/model.md Sect. 1; the paper scene is Sect. 5.
 #include <limits>
 
 #include "scene.hpp"
@@ -45,7 +45,7 @@ const std::vector<KeySpec>& Scene::keys() {
       {"lattice.velocity_noise", KeyType::Real, "0.0", "", 0, inf, false, true, "", "m/s",
        "rms speed of random Gaussian velocities added to every particle (seeded by clumps.seed)"},
       {"material.model", KeyType::String, "\"porous\"", "", 0, 0, false, false, "porous|elastic", "",
-       "porous: the porosity model of MODEL.md Sect. 1-3; elastic: linear elastic (validation)"},
+       "porous: the porosity model of docs/model.md Sect. 1-3; elastic: linear elastic (validation)"},
       {"material.phi_i", KeyType::Real, "0.35", "", 0, 1, true, true, "", "1",
        "initial filling factor of the homogeneous bodies"},
       {"material.rho_s", KeyType::Real, "2000", "", 0, inf, true, true, "", "kg/m^3", "matrix density rho_s"},
@@ -69,12 +69,12 @@ const std::vector<KeySpec>& Scene::keys() {
       {"material.plasticity", KeyType::Boolean, "true", "", 0, 0, false, false, "", "",
        "porous model: apply the plastic limits (Sect. 2 and the von Mises limiter of Sect. 3)"},
       {"material.yield_limiter", KeyType::String, "\"paper\"", "", 0, 0, false, false, "paper|sqrt", "",
-       "von Mises limiter S <- f S: paper, f = Y^2/(3 J2) (MODEL.md Sect. 3); sqrt, f = Y/sqrt(3 J2) (radial return)"},
+       "von Mises limiter S <- f S: paper, f = Y^2/(3 J2) (docs/model.md Sect. 3); sqrt, f = Y/sqrt(3 J2) (radial return)"},
       {"material.reset_memory", KeyType::String, "\"none\"", "", 0, 0, false, false, "none|gated", "",
-       "phi0 reset: none, whenever the trial leaves [T, Sigma] (MODEL.md Sect. 2); gated, only beyond the "
+       "phi0 reset: none, whenever the trial leaves [T, Sigma] (docs/model.md Sect. 2); gated, only beyond the "
        "densities of the last yield rho_c+- (miluphcuda's Sirono pressure), else the pressure is only capped"},
       {"material.shear_modulus_from", KeyType::String, "\"current\"", "", 0, 0, false, false, "current|yield", "",
-       "K of mu = K/2 and of the sound speed: current, K(phi) now (MODEL.md Sect. 1); yield, K(phi) stored at "
+       "K of mu = K/2 and of the sound speed: current, K(phi) now (docs/model.md Sect. 1); yield, K(phi) stored at "
        "the last yield (miluphcuda's Sirono code)"},
 
       {"clumps.sigma", KeyType::Real, "0.0", "", 0, 1, false, true, "", "1",
@@ -86,7 +86,7 @@ const std::vector<KeySpec>& Scene::keys() {
        "what to do with a drawn phi outside [phi_min, phi_max] of the material: stop, redraw z, or clip"},
 
       {"sph.smoothing_length", KeyType::Real, "9.75e-3", "", 0, inf, true, true, "", "m",
-       "smoothing length h = kernel support radius (MODEL.md Sect. 4)"},
+       "smoothing length h = kernel support radius (docs/model.md Sect. 4)"},
       {"sph.alpha", KeyType::Real, "1.0", "", 0, inf, false, true, "", "1", "artificial viscosity alpha (0: off)"},
       {"sph.beta", KeyType::Real, "2.0", "", 0, inf, false, true, "", "1", "artificial viscosity beta"},
       {"sph.av_switch", KeyType::String, "\"balsara_lagged\"", "", 0, 0, false, false, "none|balsara|balsara_lagged|morris_monaghan|morris_monaghan_balsara", "",
@@ -116,8 +116,12 @@ const std::vector<KeySpec>& Scene::keys() {
       {"sph.continuity", KeyType::String, "\"volume\"", "", 0, 0, false, false, "volume|mass", "",
        "continuity: volume, d rho_a/dt = rho_a sum_b (m_b/rho_b) v_ab.grad W; mass, sum_b m_b v_ab.grad W"},
       {"sph.strain_rate_weight", KeyType::String, "\"neighbour\"", "", 0, 0, false, false, "neighbour|own", "",
-       "weight of neighbour b in the strain rate: neighbour, m_b/rho_b (MODEL.md Sect. 4); own, m_b/rho_a "
+       "weight of neighbour b in the strain rate: neighbour, m_b/rho_b (docs/model.md Sect. 4); own, m_b/rho_a "
        "(miluphcuda's, and the momentum equation's: docs/collide.md, the energy ledger)"},
+      {"sph.momentum", KeyType::String, "\"standard\"", "", 0, 0, false, false, "standard|symmetric", "",
+       "stress term of the momentum equation: standard, m_b (sigma_a/rho_a^2 + sigma_b/rho_b^2); symmetric, "
+       "m_b (sigma_a + sigma_b)/(rho_a rho_b), which conserves energy with the default's weights m_b/rho_b "
+       "(docs/collide.md, the energy ledger)"},
       {"sph.pair_precision", KeyType::String, "\"double\"", "", 0, 0, false, false, "double|single", "",
        "arithmetic of the production scene's pair loop (viscosity, with or without the switch, no other optional "
        "term; AVX-512): double; single, the pair terms and each lane's sums in float, the sums after them in double "
@@ -134,7 +138,7 @@ const std::vector<KeySpec>& Scene::keys() {
       {"integrator.scheme", KeyType::String, "\"leapfrog\"", "", 0, 0, false, false, "leapfrog|heun", "",
        "time integration: kick-drift-kick leapfrog, one force evaluation a step, or Heun's predictor-corrector, two"},
       {"integrator.plastic_update", KeyType::String, "\"step\"", "", 0, 0, false, false, "step|stage", "",
-       "when phi0 and the limiter are committed: after each accepted step (MODEL.md Sect. 3), or after every stage"},
+       "when phi0 and the limiter are committed: after each accepted step (docs/model.md Sect. 3), or after every stage"},
 
       {"run.kinematic_bodies", KeyType::RealList, "[]", "", 0, 1e9, false, false, "", "",
        "body indices whose particles move at their initial velocity with frozen state (pistons, walls)"},

@@ -1,7 +1,7 @@
 // The pair loop of the production scene in AVX-512 registers: the raw
 // velocity gradient and the acceleration of one particle a, with the
 // artificial viscosity and optionally Balsara's switch, over its neighbours
-// (MODEL.md Sect. 4; the same formulas as the generic loop of sph_rates.hpp,
+// (docs/model.md Sect. 4; the same formulas as the generic loop of sph_rates.hpp,
 // term by term):
 //   (grad v)_a = -sum_b V_b v_ab (x) grad W_ab,   V_b = m_b / rho_b
 //   dv_a/dt   =  sum_b m_b (sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I) . grad W_ab
@@ -139,7 +139,7 @@ inline void pair_sums_avx512(const NeighbourRecords& rec, const std::uint32_t* i
     G0 = _mm512_fnmadd_pd(Vux, gx, G0), G1 = _mm512_fnmadd_pd(Vux, gy, G1), G2 = _mm512_fnmadd_pd(Vux, gz, G2);
     G3 = _mm512_fnmadd_pd(Vuy, gx, G3), G4 = _mm512_fnmadd_pd(Vuy, gy, G4), G5 = _mm512_fnmadd_pd(Vuy, gz, G5);
     G6 = _mm512_fnmadd_pd(Vuz, gx, G6), G7 = _mm512_fnmadd_pd(Vuz, gy, G7), G8 = _mm512_fnmadd_pd(Vuz, gz, G8);
-    // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching pairs.
+    // Monaghan & Gingold (1983), docs/model.md Sect. 4: only approaching pairs.
     const __m512d vdotx = _mm512_fmadd_pd(uz, dz, _mm512_fmadd_pd(uy, dy, _mm512_mul_pd(ux, dx)));
     const __m512d mu = _mm512_div_pd(_mm512_mul_pd(h, avx512::min(vdotx, zero)), _mm512_add_pd(r2, eta2));
     const __m512d c_ab = _mm512_mul_pd(half, _mm512_add_pd(ca, f[kRecC]));

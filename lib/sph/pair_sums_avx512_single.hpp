@@ -1,5 +1,5 @@
 // The production scene's pair loop (pair_sums_avx512.hpp: the same formulas,
-// term by term, MODEL.md Sect. 4) in single precision, sixteen pairs a
+// term by term, docs/model.md Sect. 4) in single precision, sixteen pairs a
 // 512-bit register instead of eight (sph.pair_precision = "single").
 // The physics is a copy of the double loop's, in float intrinsics: one
 // template for both gave the double loop's bits but a 1.8 % slower step (its
@@ -149,7 +149,7 @@ inline void pair_sums_avx512_single(const NeighbourRecordsSingle& rec, const std
     G0 = _mm512_fnmadd_ps(Vux, gx, G0), G1 = _mm512_fnmadd_ps(Vux, gy, G1), G2 = _mm512_fnmadd_ps(Vux, gz, G2);
     G3 = _mm512_fnmadd_ps(Vuy, gx, G3), G4 = _mm512_fnmadd_ps(Vuy, gy, G4), G5 = _mm512_fnmadd_ps(Vuy, gz, G5);
     G6 = _mm512_fnmadd_ps(Vuz, gx, G6), G7 = _mm512_fnmadd_ps(Vuz, gy, G7), G8 = _mm512_fnmadd_ps(Vuz, gz, G8);
-    // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching pairs.
+    // Monaghan & Gingold (1983), docs/model.md Sect. 4: only approaching pairs.
     const __m512 vdotx = _mm512_fmadd_ps(uz, dz, _mm512_fmadd_ps(uy, dy, _mm512_mul_ps(ux, dx)));
     const __m512 mu = _mm512_div_ps(_mm512_mul_ps(h, avx512f::min(vdotx, zero)), _mm512_add_ps(r2, eta2));
     const __m512 c_ab = _mm512_mul_ps(half, _mm512_add_ps(ca, f[kRecC]));

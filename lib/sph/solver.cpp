@@ -91,6 +91,7 @@ class SolverImpl final : public Solver {
                                                                           : ", Balsara switch")
                    : "") +
            (params_.own_strain_weight ? ", strain-rate weight m_b/rho_a" : "") +
+           (params_.symmetric_momentum ? ", momentum m_b (sigma_a + sigma_b)/(rho_a rho_b)" : "") +
            (params_.single_pairs ? ", pair loop in single precision" : "");
   }
 
@@ -139,14 +140,17 @@ std::unique_ptr<Solver> build(Law law, const SphParams& sp, const std::string& w
 // running in double.
 void check_single_pairs(const Scene& scene, const SphParams& sp) {
   const Flags f = flags_of(sp, scene);
-  if (vector_pairs(f.viscosity, f.stress, f.xsph, f.correct, f.mass_continuity) && !sp.own_strain_weight) return;
+  if (vector_pairs(f.viscosity, f.stress, f.xsph, f.correct, f.mass_continuity) && !sp.own_strain_weight &&
+      !sp.symmetric_momentum)
+    return;
   const std::string why = !vector_pairs(true, false, false, false, false) ? "this build has no AVX-512 (__AVX512F__)"
                           : !f.viscosity      ? "the scene has no artificial viscosity"
                           : f.stress          ? "sph.artificial_stress is on"
                           : f.xsph            ? "sph.xsph is on"
                           : f.correct         ? "sph.gradient_correction is on"
                           : f.mass_continuity ? "sph.continuity is \"mass\""
-                                              : "sph.strain_rate_weight is \"own\"";
+                          : sp.own_strain_weight ? "sph.strain_rate_weight is \"own\""
+                                              : "sph.momentum is \"symmetric\"";
   throw Error("sph.pair_precision = \"single\" covers only the vector pair loop (artificial viscosity, with or "
               "without the switch, and no other optional term), but " + why,
               scene.location_of({"sph.pair_precision"}));
@@ -164,7 +168,12 @@ std::unique_ptr<Solver> make_solver(const Scene& scene, double dx) {
   sp.xsph = scene.real("sph.xsph");
   sp.dx = dx;
   sp.own_strain_weight = scene.string("sph.strain_rate_weight") == "own";
+  sp.symmetric_momentum = scene.string("sph.momentum") == "symmetric";
   sp.correct_all = scene.string("sph.gradient_correction") == "all";
+  if (sp.symmetric_momentum && (sp.correct_all || sp.art_eps > 0))
+    throw Error("sph.momentum = \"symmetric\" is built for the uncorrected kernel gradient without artificial "
+                "stress; set sph.gradient_correction to \"none\" or \"velocity\" and sph.artificial_stress = 0",
+                scene.location_of({"sph.momentum", "sph.gradient_correction", "sph.artificial_stress"}));
   sp.yield_limited_rates = scene.string("integrator.scheme") == "leapfrog";
   // The lagged switch carries each particle's factor from one step's force
   // evaluation to the next, which only the leapfrog's one evaluation a step

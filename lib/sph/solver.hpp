@@ -1,4 +1,4 @@
-// The physics of a scene, chosen once at start-up (MODEL.md Sect. 4): the
+// The physics of a scene, chosen once at start-up (docs/model.md Sect. 4): the
 // material law, artificial viscosity, artificial stress and XSPH are template
 // parameters of one implementation, so a scene pays only for what it uses.
 #pragma once
@@ -46,7 +46,7 @@ class Solver {
   virtual ~Solver() = default;
   // The rates at the current state; `grid` bins the current positions.
   virtual void rates(const Particles& p, const CellGrid& grid, Rates& out) = 0;
-  // End-of-step plastic update (MODEL.md Sects. 2-3, choice); returns the
+  // End-of-step plastic update (docs/model.md Sects. 2-3, choice); returns the
   // number of particles that yielded. With `ledger`, also what each
   // particle's plastic flow dissipated in the step.
   virtual std::size_t commit(Particles& p, StepLedger* ledger = nullptr) const = 0;

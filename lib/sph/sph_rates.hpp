@@ -1,4 +1,4 @@
-// The SPH right-hand side (MODEL.md Sect. 4): one gather loop over the
+// The SPH right-hand side (docs/model.md Sect. 4): one gather loop over the
 // neighbours of each particle evaluates, together,
 //   continuity      d rho_a/dt = -rho_a tr(grad v)_a
 //                   (= rho_a sum_b (m_b/rho_b) v_ab . grad W_ab)
@@ -16,7 +16,7 @@
 // (pair_sums_avx512_single.hpp), everything after the pair sums double.
 //
 // Template flags select the optional terms once at start-up; a disabled term
-// is compiled out of the pair loop. Two formulation alternatives of MODEL.md
+// is compiled out of the pair loop. Two formulation alternatives of docs/model.md
 // Sect. 4 are flags as well (docs/collide.md, docs/outcome.md):
 //   Correct         the kernel-gradient (tensorial) correction of the velocity
 //                   gradient, (grad v)_a = G_a M_a^-1 with
@@ -88,11 +88,19 @@ struct SphParams {
   // "single", pair_sums_avx512_single.hpp); the sums after it stay double.
   bool single_pairs = false;
   // The strain rate's neighbour weight (sph.strain_rate_weight): false,
-  // m_b/rho_b as the continuity's (MODEL.md Sect. 4); true, m_b/rho_a as
+  // m_b/rho_b as the continuity's (docs/model.md Sect. 4); true, m_b/rho_a as
   // miluphcuda's and as the momentum equation's own (docs/collide.md, the
   // energy ledger): (grad v)_a = -(1/rho_a) sum_b m_b v_ab (x) grad W_ab.
   // The continuity keeps its form. The generic loop only.
   bool own_strain_weight = false;
+  // The momentum equation's stress term (sph.momentum): false, m_b
+  // (sigma_a/rho_a^2 + sigma_b/rho_b^2) (paper Eq. 6); true, m_b (sigma_a +
+  // sigma_b)/(rho_a rho_b), which with the default's weights m_b/rho_b in
+  // the continuity and the strain rate conserves energy exactly in the
+  // semi-discrete system (docs/collide.md, the energy ledger). The
+  // viscosity and the artificial stress keep their form. The generic loop
+  // only; not with sph.gradient_correction = all.
+  bool symmetric_momentum = false;
   // With the Correct flag: false corrects the velocity gradient only
   // (sph.gradient_correction = velocity); true corrects every kernel
   // gradient of the pair loop (= all, miluphcuda's TENSORIAL_CORRECTION):
@@ -161,7 +169,11 @@ struct Rates {
 
 // Per-particle values computed once per stage before the pair loop.
 struct StageScratch {
-  std::array<std::vector<double>, 6> P;  // sigma / rho^2
+  std::array<std::vector<double>, 6> P;  // sigma / rho^2 (sigma / rho with the symmetric momentum)
+  // The factor of the neighbour's P in the pair's stress term, k_b:
+  // T_ab = P_a k_b + P_b k_a, with k = 1 (standard momentum, T = P_a + P_b
+  // exactly) or 1/rho (symmetric, T = (sigma_a + sigma_b)/(rho_a rho_b)).
+  std::vector<double> momentum_factor;
   std::array<std::vector<double>, 6> R;  // artificial stress / rho^2
   std::vector<double> vol, bulk_speed, shear_modulus, long_speed;
   std::vector<double> pressure;      // p [Pa], for the ledger's pressure power
@@ -238,7 +250,7 @@ inline void correct_gradient(double m0, double m1, double m2, double m3, double 
   for (int k = 0; k < 9; ++k) G[k] = out[k];
 }
 
-// The Jaumann rate of the deviatoric stress (MODEL.md Sect. 3),
+// The Jaumann rate of the deviatoric stress (docs/model.md Sect. 3),
 //   dS/dt = 2 mu (D - tr(D) I/3) + W S - S W,
 // from the velocity gradient G (G[3 i + j] = dv_i/dx_j [1/s]), 2 mu [Pa] and
 // the S the rates see, f S [Pa] (S indexed by StressComponent, f the yield
@@ -268,7 +280,7 @@ inline double deviatoric_power(const double* G, const double* S) {
 }
 
 // Balsara's (1995) factor f = |div v| / (|div v| + |curl v| + 1e-4 c/h)
-// (MODEL.md Sect. 4, Switch above), from div v [1/s], curl v [1/s], the
+// (docs/model.md Sect. 4, Switch above), from div v [1/s], curl v [1/s], the
 // sound speed c [m/s] and h [m]; the 1e-4 c/h keeps it finite at rest.
 inline double balsara_factor(double div, double curl_x, double curl_y, double curl_z, double c, double h) {
   const double adiv = std::abs(div);
@@ -277,7 +289,7 @@ inline double balsara_factor(double div, double curl_x, double curl_y, double cu
 }
 
 // A time-dependent viscosity coefficient alpha_a of each particle, one of the
-// viscosity choices MODEL.md Sects. 4 and 8 leave open (Morris &
+// viscosity choices docs/model.md Sects. 4 and 8 leave open (Morris &
 // Monaghan 1997, with the source bounded by alpha as Rosswog et al. 2000 do),
 // as the factor f_a = alpha_a / alpha of the viscosity (beta with it):
 //   df/dt = -(f - f_min) / tau + S (1 - f),  tau = h / (l c),  S = max(-div v, 0),
@@ -297,7 +309,7 @@ inline double time_dependent_factor(double f, double div, double c, double h, do
 }
 
 // Balsara's (1995) factor f_a for every particle from the raw SPH velocity
-// gradient of MODEL.md Sect. 4 (a gather pass of its own, before the pair loop
+// gradient of docs/model.md Sect. 4 (a gather pass of its own, before the pair loop
 // of evaluate_rates, since the pair loop needs f_b of every neighbour). Only
 // div v and curl v are summed, in SIMD lanes like the pair loop:
 //   div v  = -sum_b V_b F_ab v_ab . x_ab,  curl v = sum_b V_b F_ab v_ab x x_ab
@@ -362,8 +374,8 @@ inline void correction_matrices(const Particles& p, const CellGrid& grid, int re
 
 // The per-particle values of one evaluation, before its pair loop: sigma/rho^2
 // (paper Eq. 3, with S limited to the yield surface when the scheme asks for
-// it, MODEL.md Sect. 3), V = m/rho, the sound speeds and the shear modulus
-// of the law (MODEL.md Sects. 1-2), and with ArtificialStress the tensile
+// it, docs/model.md Sect. 3), V = m/rho, the sound speeds and the shear modulus
+// of the law (docs/model.md Sects. 1-2), and with ArtificialStress the tensile
 // correction R (Gray et al. 2001).
 template <class Law, bool ArtificialStress>
 void stage_values(const Particles& p, const Law& law, const SphParams& sp, StageScratch& s) {
@@ -374,12 +386,15 @@ void stage_values(const Particles& p, const Law& law, const SphParams& sp, Stage
   s.vol.resize(n), s.bulk_speed.resize(n), s.shear_modulus.resize(n), s.long_speed.resize(n);
   s.pressure.resize(n);
   s.stress_scale.resize(n);
+  s.momentum_factor.resize(n);
 
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     const double rho = p.density[a];
     const auto st = law.evaluate_at(p, a);
-    const double inv_rho2 = 1.0 / (rho * rho);
+    // sigma/rho^2, or sigma/rho with the symmetric momentum (momentum_factor).
+    const double inv_rho2 = sp.symmetric_momentum ? 1.0 / rho : 1.0 / (rho * rho);
+    s.momentum_factor[a] = sp.symmetric_momentum ? 1.0 / rho : 1.0;
     double S[6];
     for (int c = 0; c < 6; ++c) S[c] = p.stress[c][a];
     // The rates see S within the yield surface, as they see p on the branch
@@ -508,7 +523,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
   const bool correct_all = Correct && sp.correct_all;
   if (correct_all) correction_matrices(p, grid, reach, sp.h, s);
   constexpr bool kVector = vector_pairs<Viscosity, ArtificialStress, Xsph, Correct, MassContinuity>();
-  const bool vector = kVector && sp.vector_pairs && !sp.own_strain_weight;
+  const bool vector = kVector && sp.vector_pairs && !sp.own_strain_weight && !sp.symmetric_momentum;
   const bool single = vector && sp.single_pairs;
   if (single) write_records_single(p, s, Switch);
   else if (vector) write_records(p, s, Switch);
@@ -576,6 +591,8 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
       const double* __restrict P4 = s.P[4].data();
       const double* __restrict P5 = s.P[5].data();
       const double* __restrict strain_weight = sp.own_strain_weight ? mass : vol;  // m_b or V_b
+      const double* __restrict kmom = s.momentum_factor.data();  // k_b of T_ab = P_a k_b + P_b k_a
+      const double ka = kmom[a];
       // The correction of every gradient (SphParams::correct_all): C_a here,
       // C_b from the pass's arrays.
       const bool all = Correct && sp.correct_all;
@@ -620,8 +637,10 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
           M3 += VF * dy * dy, M4 += VF * dy * dz, M5 += VF * dz * dz;
         }
         if (MassContinuity) div_mass += mass[b] * (ux * sx + uy * sy + uz * sz);
-        double Txx = Pa0 + P0[b], Txy = Pa1 + P1[b], Txz = Pa2 + P2[b];
-        double Tyy = Pa3 + P3[b], Tyz = Pa4 + P4[b], Tzz = Pa5 + P5[b];
+        // T_ab = P_a k_b + P_b k_a: P_a + P_b to the bit where k = 1 (x * 1 is exact).
+        const double kb = kmom[b];
+        double Txx = Pa0 * kb + P0[b] * ka, Txy = Pa1 * kb + P1[b] * ka, Txz = Pa2 * kb + P2[b] * ka;
+        double Tyy = Pa3 * kb + P3[b] * ka, Tyz = Pa4 * kb + P4[b] * ka, Tzz = Pa5 * kb + P5[b] * ka;
         if (ArtificialStress) {
           const double fn = std::pow(kernel.value_nonzero(r) * inv_w_dx, sp.art_n);
           Txx += fn * (Ra[XX] + s.R[XX][b]), Txy += fn * (Ra[XY] + s.R[XY][b]);
@@ -643,7 +662,7 @@ void evaluate_rates(const Particles& p, const CellGrid& grid, int reach, const L
         }
         double Pi = 0.0, Pi_raw = 0.0, sw = 1.0;
         if (Viscosity) {
-          // Monaghan & Gingold (1983), MODEL.md Sect. 4: only approaching
+          // Monaghan & Gingold (1983), docs/model.md Sect. 4: only approaching
           // pairs (v_ab . x_ab < 0); mu = 0 otherwise, so Pi = 0.
           const double vdotx = ux * dx + uy * dy + uz * dz;
           const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);

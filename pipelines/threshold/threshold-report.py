@@ -9,7 +9,9 @@ every candidate's row (threshold_candidates.csv), every run of every row
 the kinetic energy of the centre-of-mass motion and of the whole at a
 reference speed, from the row's start file; exact where a body's particles
 share one velocity, within 1e-3 J with lattice.velocity_noise). Writes a
-Markdown page with the thresholds, every run beside them (m1/m_tot, N_pw,
+Markdown page with the ensembles' section (with --ensemble: the threshold
+as a probability, pipelines/ensemble/ensemble-report.py), the bisected
+thresholds, every run beside them (m1/m_tot, N_pw,
 N_sr, E_tot and the kinetic energy left over the centre-of-mass motion), a
 figure of m1/m_tot against the impact speed, and the notes file after them.
 A row without runs, or a run without its row or its bodies, is an error.
@@ -60,6 +62,65 @@ def load(args):
     return [(name, rows[name], sorted(rr, key=lambda r: float(r["v0"]))) for name, rr in runs.items()]
 
 
+def fmt_interval(lo, hi):
+    """[lo, hi] of a 68 % interval, with > or < where it is open."""
+    if lo == "-inf" and hi == "inf":
+        return "none"
+    if hi == "inf":
+        return "> %s" % lo
+    if lo == "-inf":
+        return "< %s" % hi
+    return "[%s, %s]" % (lo, hi)
+
+
+def ensemble_section(fits_path, figure, notes, out_dir):
+    """The ensembles' section: the figure, the v50 table, the notes, every run
+    (from docs/outcome/ensemble/<row>_runs.csv beside the fits)."""
+    fits = read_csv(fits_path)
+    runs_dir = os.path.join(os.path.dirname(fits_path), "ensemble")
+    out = ["## The threshold as a probability", "",
+           "The project's threshold: for each row (resolution, phi_sigma, clump radius, formulation) "
+           "`make ensemble` (pipelines/ensemble.mk, pipelines/ensemble/ensemble.py) runs several realisations at "
+           "each speed: clumpy bodies with the clump patterns clumps.seed = 1, 2, 3, homogeneous ones with random "
+           "particle velocities of 1e-6 v0 rms seeded the same way (a perturbation at the level of rounding). "
+           "A run fragments when m1/m_tot <= 0.8 at its end; runs between 0.8 and 0.95 count as not fragmented "
+           "and are shown as such. P(fragment | v) = 1/(1 + exp(-(v - v50)/s)) is fitted by maximum likelihood "
+           "(python/dustsph/ensemble.py); v50 and the width w = v84 - v16 are given with their 68 % "
+           "profile-likelihood intervals (> or < where the runs do not bracket it; a width interval from 0 "
+           "where every run below a speed sticks and every run above fragments). R_c = h: clumps of the radius "
+           "of the resolution's smoothing length (19.5 mm at half resolution, 3.75 dx), where the paper's "
+           "9.75 mm would be 1.9 dx and no clump would be resolved. The bisection rows below place the speeds.", "",
+           "![P(fragment) against the impact speed](%s)" % os.path.relpath(figure, out_dir), "",
+           "| row | resolution | phi_sigma | R_c | formulation | runs (fragment, between) | speeds [m/s] | "
+           "v50 [m/s] | 68 % interval | width [m/s] | its interval | t_end [s] | latest break-up [s] | "
+           "largest change of m1/m_tot, last 0.05 s | largest mass fraction at phi >= phi_max | collide |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for f in fits:
+        out.append("| %s | %s | %s | %s | %s | %s (%s, %s) | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            f["row"], f["resolution"], f["phi_sigma"], "h" if f["clump_radius"] == "h" else
+            ("–" if f["phi_sigma"] == "0" else "scene's"), f["label"], f["n"], f["n_fragment"], f["n_between"],
+            f["speeds"], f["v50"] or "–", fmt_interval(f["v50_lo"], f["v50_hi"]), f["width"] or "–",
+            "[%s, %s]" % (f["width_lo"], f["width_hi"]), f["t_end"], f["t_breakup_max"] or "–", f["m1_change_max"],
+            f["f_above_phi_max_max"], f["collide_version"]))
+    if notes:
+        with open(notes) as fh:
+            out += ["", fh.read().rstrip()]
+    out += ["", "### Every run of the ensembles", "",
+            "t_breakup: the first census (every 0.01 s) at which the largest fragment holds at most 0.8 of the "
+            "mass; change: |m1/m_tot| of the census over the run's last 0.05 s; phi >= phi_max: the mass "
+            "fraction there at the end, where Sigma is infinite.", "",
+            "| row | v0 [m/s] | realisation | m1/m_tot | m2/m_tot | N_pw | N_sr | outcome | t_end [s] | "
+            "t_breakup [s] | change | phi >= phi_max | max phi | wall [s] | threads |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for f in fits:
+        for r in read_csv(os.path.join(runs_dir, f["row"] + "_runs.csv")):
+            out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                f["row"], r["v0"], r["realisation"], r["m1_over_mtot"], r["m2_over_mtot"], r["N_pw"], r["N_sr"],
+                r["outcome"], r["t_end"], r["t_breakup"] or "–", r["m1_change_last"], r["f_above_phi_max"],
+                r["phi_max_end"], r["wall_s"], r["threads"]))
+    return out + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
@@ -67,6 +128,9 @@ def main():
     ap.add_argument("--notes")
     for table in ("default", "candidates", "runs", "bodies"):
         ap.add_argument("--" + table, required=True)
+    ap.add_argument("--ensemble", help="the ensembles' fits (docs/outcome/ensemble.csv), their runs beside them")
+    ap.add_argument("--ensemble-figure", help="the ensembles' figure (ensemble-report.py)")
+    ap.add_argument("--ensemble-notes", help="the notes on the ensembles, after their table")
     args = ap.parse_args()
     data = load(args)
 
@@ -102,7 +166,9 @@ def main():
            "pipelines/threshold/threshold-row.py, and fine, dx = 2.0 mm, h = 7.5 mm, finer than the paper's, "
            "bracketed the same way by runs at 10 and 11 m/s). " + PAPER + ".", "",
            "![m1/m_tot against the impact speed](%s)" % os.path.relpath(args.figure, os.path.dirname(args.out)), "",
-           "## Thresholds", "",
+           ] + (ensemble_section(args.ensemble, args.ensemble_figure, args.ensemble_notes, os.path.dirname(args.out))
+                if args.ensemble else []) + [
+           "## Thresholds of the bisection", "",
            "| resolution | phi_sigma | variant | v_stick [m/s] | v_frag [m/s] | runs |", "|---|---|---|---|---|---|"]
     for name, th, runs in data:
         out.append("| %s | %s | %s | %s | %s | %d |" % (th["resolution"], th["phi_sigma"], th["label"], th["v_stick"],

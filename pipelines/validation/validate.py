@@ -363,7 +363,7 @@ def cmd_compaction(args):
         p = plt()
         fig, ax = p.subplots(figsize=(6, 4))
         ph = np.linspace(0.33, 0.53, 200)
-        ax.semilogy(ph, dust.Sigma(ph), "k-", label="Sigma(phi) (MODEL.md Sect. 1)")
+        ax.semilogy(ph, dust.Sigma(ph), "k-", label="Sigma(phi) (docs/model.md Sect. 1)")
         ax.semilogy(ph, 1.1 * dust.Sigma(ph), "k:", lw=0.7)
         ax.semilogy(ph, 0.9 * dust.Sigma(ph), "k:", lw=0.7, label="+-10 %")
         phs = [r["phi_mean"] for r in rows]

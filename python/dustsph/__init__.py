@@ -15,6 +15,7 @@ Modules:
   physics  energies in the centre-of-mass frame, rank correlation
   stages   fof + fourpop on a snapshot (populations)
   tables   number formats, Markdown tables, CSV files
+  ensemble the threshold as a probability: the logistic fit of P(fragment | v)
   plot     matplotlib without a display
   edit     changing a particle file in place (test data, initial fields)
 """
@@ -27,4 +28,4 @@ from .physics import bulk_energy, kinetic_energy_com, log_kinetic_com, spearman
 __all__ = ["Data", "collide_version", "filling_factor", "has", "read_attrs", "read_digest", "read_fourpop",
            "read_fragments", "read_group", "read_log", "read_parameters", "read_particles", "read_provenance", "read_run", "rho_s", "run_name_values",
            "scene", "scene_value", "value", "bulk_energy", "kinetic_energy_com", "log_kinetic_com", "spearman"]
-from . import digest, edit, paper, physics, plot, stages, tables  # noqa: E402,F401
+from . import digest, edit, ensemble, paper, physics, plot, stages, tables  # noqa: E402,F401

@@ -23,7 +23,7 @@ HOMOGENEOUS = {"10": (1.00, 17), "12.5": (0.54, 123)}
 THRESHOLD_TEXT = ("the paper: sticks at 10 (m1/m_tot 1.00), fragments at 12.5 m/s (0.54); "
                   "its companion: breaks between 11.5 and 12.5")
 
-# The matrix density of SiO2 dust (MODEL.md Sect. 1), kg/m^3.
+# The matrix density of SiO2 dust (docs/model.md Sect. 1), kg/m^3.
 RHO_S = 2000.0
 
 # The sweeps' resolutions: lattice spacing dx and smoothing length h = 3.75 dx [m].

@@ -119,6 +119,53 @@ PY
   assert_success
 }
 
+@test "ledger: the two controls of the clump effect create no energy in a plastic dust collision" {
+  # The small scene at 10 m/s, as above: the viscosity everywhere with the
+  # energy-consistent weights (nsconsistent), and the default's weights with
+  # the momentum equation m_b (sigma_a + sigma_b)/(rho_a rho_b)
+  # (sph.momentum = symmetric), with the default's switch and without it.
+  mkgrid --quiet --config "$SCENES/small.toml" -o in.h5
+  run collide in.h5 -o nsconsistent.h5 --quiet --set run.t_end=0.012 --set sph.strain_rate_weight=\"own\" \
+    --set sph.continuity=\"mass\" --set sph.av_switch=\"none\"
+  assert_success
+  run collide in.h5 -o symmetric.h5 --set run.t_end=0.012 --set sph.momentum=\"symmetric\"
+  assert_success
+  assert_output --partial "momentum m_b (sigma_a + sigma_b)/(rho_a rho_b)"
+  run collide in.h5 -o nssymmetric.h5 --quiet --set run.t_end=0.012 --set sph.momentum=\"symmetric\" \
+    --set sph.av_switch=\"none\"
+  assert_success
+  run collide in.h5 -o default.h5 --quiet --set run.t_end=0.012
+  assert_success
+  run $PY - <<'PY'
+import h5py, numpy as np
+d = h5py.File("default.h5")
+for name in ("nsconsistent", "symmetric", "nssymmetric"):
+    f = h5py.File(name + ".h5")
+    c = f["log"]
+    e0 = c["kinetic_energy"][0] + c["elastic_energy"][0]
+    assert c["work_plastic_compaction"][-1] > 0.001 * c["kinetic_energy"][0], name
+    assert np.abs(c["energy_discretisation"][:]).max() <= 1e-12 * e0, (name, np.abs(c["energy_discretisation"][:]).max())
+    assert np.abs(c["energy_error"][:]).max() <= 1e-3, (name, np.abs(c["energy_error"][:]).max())
+    # and the state differs from the default's: the control changes the physics
+    assert not np.array_equal(f["particles/velocity"][:], d["particles/velocity"][:]), name
+print("ok")
+PY
+  assert_output "ok"
+}
+
+@test "collide: sph.momentum = symmetric is refused with every kernel gradient corrected and with single precision" {
+  mkgrid --quiet --config "$SCENES/small.toml" -o in.h5
+  run collide in.h5 -o out.h5 --quiet --set run.t_end=0.001 --set sph.momentum=\"symmetric\" \
+    --set sph.gradient_correction=\"all\"
+  assert_failure 1
+  assert_output --partial "sph.momentum = \"symmetric\" is built for the uncorrected kernel gradient"
+  assert_file_not_exists out.h5
+  run collide in.h5 -o out.h5 --quiet --set run.t_end=0.001 --set sph.momentum=\"symmetric\" \
+    --set sph.pair_precision=\"single\"
+  assert_failure 1
+  assert_output --partial "sph.momentum is \"symmetric\""
+}
+
 @test "ledger: energy.py adopt digests a run made elsewhere, its ledger row for row and its outcome" {
   # The energy page takes the ledger of an outcome run (an hour long at dx
   # 2.0 mm) from its output rather than running it again.

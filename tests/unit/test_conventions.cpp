@@ -5,6 +5,7 @@
 // fields, momentum conserving) and the strain-rate weight m_b/rho_a.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cell_grid.hpp"
@@ -230,9 +231,13 @@ TEST(Conventions, OwnStrainWeightMatchesTheNeighbourWeightAtUniformDensity) {
 // is 0 to rounding with the momentum equation's weights m_b/rho_a in the
 // continuity and the strain rate, and not 0 with the default's m_b/rho_b
 // where the density is not uniform.
+// Switch: Balsara's switch (its own pass) on the viscosity, or the viscosity
+// everywhere; symmetric: sph.momentum = symmetric. momentum: |sum_a m_a dv_a/dt|
+// (each component's largest), against the same scale.
 namespace {
-template <bool MassContinuity>
-double semi_discrete_imbalance(const Particles& p, bool own_weight, double& scale) {
+template <bool MassContinuity, bool Switch = false>
+double semi_discrete_imbalance(const Particles& p, bool own_weight, double& scale, bool symmetric = false,
+                               double* momentum = nullptr) {
   ElasticLaw law{1e5, 5e4, kRhoS};
   CellGrid grid;
   grid.build(p.pos, kH / 2);
@@ -240,20 +245,23 @@ double semi_discrete_imbalance(const Particles& p, bool own_weight, double& scal
   Rates r;
   SphParams sp = params();
   sp.own_strain_weight = own_weight;
-  evaluate_rates<ElasticLaw, true, false, false, false, MassContinuity>(p, grid, 2, law, sp, s, r);
-  double sum = 0;
+  sp.symmetric_momentum = symmetric;
+  evaluate_rates<ElasticLaw, true, false, false, false, MassContinuity, Switch>(p, grid, 2, law, sp, s, r);
+  double sum = 0, P[3] = {0, 0, 0};
   scale = 0;
   for (std::size_t a = 0; a < p.size(); ++a) {
     double kin = 0;
-    for (int d = 0; d < 3; ++d) kin += p.mass[a] * p.vel[d][a] * r.dvel[d][a];
+    for (int d = 0; d < 3; ++d) kin += p.mass[a] * p.vel[d][a] * r.dvel[d][a], P[d] += p.mass[a] * r.dvel[d][a];
     sum += kin + r.power_pressure[a] + r.power_shear[a] + r.power_viscous[a];
     scale += std::abs(kin);
   }
+  if (momentum) *momentum = std::max({std::abs(P[0]), std::abs(P[1]), std::abs(P[2])});
   return sum;
 }
-}  // namespace
 
-TEST(Ledger, SemiDiscreteBalanceClosesWithTheMomentumWeights) {
+// The jittered block of the balance tests: random velocities, densities
+// within +-10 % and traceless random stresses.
+Particles disordered_block() {
   Particles p = jittered_block(9, 0.3);
   Rng rng(5);
   for (std::size_t a = 0; a < p.size(); ++a) {
@@ -262,9 +270,64 @@ TEST(Ledger, SemiDiscreteBalanceClosesWithTheMomentumWeights) {
     for (int c = 0; c < 6; ++c) p.stress[c][a] = 50.0 * (rng.uniform() - 0.5);
     p.stress[ZZ][a] = -p.stress[XX][a] - p.stress[YY][a];  // S is traceless
   }
+  return p;
+}
+}  // namespace
+
+TEST(Ledger, SemiDiscreteBalanceClosesWithTheMomentumWeights) {
+  const Particles p = disordered_block();
   double scale = 0;
   const double consistent = semi_discrete_imbalance<true>(p, true, scale);
   EXPECT_LT(std::abs(consistent), 1e-12 * scale) << consistent << " of " << scale;
   const double own_default = semi_discrete_imbalance<false>(p, false, scale);
   EXPECT_GT(std::abs(own_default), 1e-3 * scale) << own_default << " of " << scale;
+}
+
+// The two controls of the clump effect (docs/outcome/dissipation.md): the
+// energy-consistent weights close the balance with the viscosity everywhere
+// (above) and with Balsara's switch alike, since the switch scales Pi_ab by
+// the symmetric (f_a + f_b)/2; and the default's weights m_b/rho_b close it
+// with the momentum equation m_b (sigma_a + sigma_b)/(rho_a rho_b)
+// (sph.momentum = symmetric), with and without the switch, conserving
+// momentum as well.
+TEST(Ledger, SemiDiscreteBalanceClosesWithTheConsistentWeightsUnderTheSwitch) {
+  const Particles p = disordered_block();
+  double scale = 0;
+  const double consistent = semi_discrete_imbalance<true, true>(p, true, scale);
+  EXPECT_LT(std::abs(consistent), 1e-12 * scale) << consistent << " of " << scale;
+  const double standard = semi_discrete_imbalance<false, true>(p, false, scale);
+  EXPECT_GT(std::abs(standard), 1e-3 * scale) << standard << " of " << scale;
+}
+
+TEST(Ledger, SemiDiscreteBalanceClosesWithTheSymmetricMomentum) {
+  const Particles p = disordered_block();
+  double scale = 0, momentum = 0;
+  const double noswitch = semi_discrete_imbalance<false, false>(p, false, scale, true, &momentum);
+  EXPECT_LT(std::abs(noswitch), 1e-12 * scale) << noswitch << " of " << scale;
+  EXPECT_LT(momentum, 1e-12 * scale);
+  const double with_switch = semi_discrete_imbalance<false, true>(p, false, scale, true, &momentum);
+  EXPECT_LT(std::abs(with_switch), 1e-12 * scale) << with_switch << " of " << scale;
+  EXPECT_LT(momentum, 1e-12 * scale);
+  // With the symmetric momentum the energy-consistent weights no longer match:
+  const double mixed = semi_discrete_imbalance<true, false>(p, true, scale, true);
+  EXPECT_GT(std::abs(mixed), 1e-3 * scale) << mixed << " of " << scale;
+}
+
+// The symmetric momentum differs from the standard one where the density is
+// not uniform, by the factor (rho_a^2 + rho_b^2)/(2 rho_a rho_b) of a pair's
+// stress term: on a uniform block the two give the same rates.
+TEST(Conventions, SymmetricMomentumEqualsTheStandardOneAtUniformDensity) {
+  Particles p = jittered_block(8, 0.0);
+  Rng rng(7);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int c = 0; c < 6; ++c) p.stress[c][a] = 50.0 * (rng.uniform() - 0.5);
+  SphParams sp = params();
+  const Rates standard = elastic_rates<false>(p, sp);
+  sp.symmetric_momentum = true;
+  const Rates symmetric = elastic_rates<false>(p, sp);
+  const std::size_t c = centre(p, 0.0);
+  for (int d = 0; d < 3; ++d)
+    EXPECT_NEAR(symmetric.dvel[d][c], standard.dvel[d][c], 1e-9 * std::abs(standard.dvel[0][c]) + 1e-12) << d;
+  EXPECT_GT(std::abs(standard.dvel[0][c]), 0.0);
+  EXPECT_EQ(symmetric.drho[c], standard.drho[c]);  // the continuity is untouched
 }

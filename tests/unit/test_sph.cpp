@@ -1,4 +1,4 @@
-// The kernel (normalisation, gradient) and the SPH rates of MODEL.md Sect. 4
+// The kernel (normalisation, gradient) and the SPH rates of docs/model.md Sect. 4
 // on lattice blocks whose answers are known: a body at rest, a uniform
 // expansion, a rigid rotation (the Jaumann rate co-rotates S), and pairwise
 // momentum conservation on a random set.
@@ -137,7 +137,7 @@ TEST(SphRates, RigidRotationCoRotatesStress) {
 
 TEST(SphRates, PairwiseMomentumConservation) {
   // A jittered block with random velocities, densities and stresses: the
-  // momentum rate sum_a m_a dv_a vanishes to round-off (MODEL.md Sect. 4).
+  // momentum rate sum_a m_a dv_a vanishes to round-off (docs/model.md Sect. 4).
   Particles p = lattice_block(10);
   Rng rng(7);
   for (std::size_t a = 0; a < p.size(); ++a) {
@@ -266,7 +266,7 @@ TEST(SphRates, LaggedSwitchFactorIsThePassFactorOfTheSameState) {
   EXPECT_LT(mean, 0.9);
   // The next evaluation applies these factors: with the velocities changed,
   // its rates are those of the pass's factors of the previous state, as the
-  // brute-force sums of MODEL.md Sect. 4 with those factors give them
+  // brute-force sums of docs/model.md Sect. 4 with those factors give them
   // (reference_rates.hpp; the elastic law's p = K (rho/(phi0 rho_s) - 1),
   // c = sqrt(K/rho), c_L = sqrt((K + 4 mu/3)/rho) by hand), and not those of
   // the new state's own factors.
