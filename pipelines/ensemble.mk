@@ -27,6 +27,7 @@ ENS_THREADS ?= 0
 # The end times: no shorter than the slowest break-up seen at the resolution
 # (the runs' t_breakup column says when each came apart).
 ens_t_end_quarter := 0.5
+ens_t_end_quarter-h5dx := 0.5
 ens_t_end_half    := 0.3
 ens_t_end_full    := 0.3
 # The controls of the clump effect (docs/outcome/dissipation.md): the
@@ -38,11 +39,27 @@ th_set_symmetric    := --set sph.momentum=symmetric
 th_set_nssymmetric  := $(TH_NOSWITCH) $(th_set_symmetric)
 # The rows and their speeds [m/s], placed by the bisections' brackets
 # (threshold_candidates.csv) and widened where the clumps are new.
-ENS_ROWS ?= half_s0_default half_s0.05_default_rch half_s0_noswitch half_s0.05_noswitch_rch
+# The clump effect at half resolution with resolved clumps (R_c = h), the
+# default against the viscosity everywhere, and the two controls.
+ENS_ROWS ?= half_s0_default half_s0.05_default_rch half_s0_noswitch half_s0.05_noswitch_rch \
+            half_s0_symmetric half_s0_nsconsistent half_s0.05_symmetric_rch half_s0.05_nsconsistent_rch \
+            $(ENS_CONVERGENCE)
 ens_v_half_s0_default         := 12 13 14 15
 ens_v_half_s0.05_default_rch  := 13 15 17 19
 ens_v_half_s0_noswitch        := 20 21 22 23
 ens_v_half_s0.05_noswitch_rch := 15 17 19 21
+ens_v_half_s0_symmetric       := 11 13 15 17
+ens_v_half_s0_nsconsistent    := 18 20 22 24
+ens_v_half_s0.05_symmetric_rch    := 13 15 17 19
+ens_v_half_s0.05_nsconsistent_rch := 15 17 19 21
+# The threshold against resolution (docs/outcome/threshold.md): h
+# proportional to dx (quarter against half), and at the quarter's h with
+# more neighbours (quarter-h5dx: dx 7.8 mm, h = 5 dx), homogeneous.
+ENS_CONVERGENCE := quarter_s0_default quarter_s0_noswitch quarter-h5dx_s0_default quarter-h5dx_s0_noswitch
+ens_v_quarter_s0_default       := 14 15 16 17
+ens_v_quarter_s0_noswitch      := 19 20 21 22
+ens_v_quarter-h5dx_s0_default  := 13 15 17 19
+ens_v_quarter-h5dx_s0_noswitch := 17 19 21 23
 
 # ens_row_words(name): res, sig, var and rch of a row's folder name.
 ens_row_words = $(eval parts := $(subst _, ,$(1)))$(eval res := $(word 1,$(parts)))$(eval \

@@ -26,7 +26,7 @@ from dustsph import ensemble  # noqa: E402
 from dustsph.plot import pyplot  # noqa: E402
 from dustsph.tables import read_csv, write_csv  # noqa: E402
 
-RES_ORDER = ("quarter", "half", "full", "fine")
+RES_ORDER = ("quarter", "quarter-h5dx", "half", "full", "fine")
 
 
 def row_words(name):

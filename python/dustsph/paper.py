@@ -26,18 +26,23 @@ THRESHOLD_TEXT = ("the paper: sticks at 10 (m1/m_tot 1.00), fragments at 12.5 m/
 # The matrix density of SiO2 dust (docs/model.md Sect. 1), kg/m^3.
 RHO_S = 2000.0
 
-# The sweeps' resolutions: lattice spacing dx and smoothing length h = 3.75 dx [m].
+# The sweeps' resolutions: lattice spacing dx and smoothing length h [m],
+# h = 3.75 dx but where the name says otherwise.
 RESOLUTIONS = {
     "quarter": (10.4e-3, 39e-3),
     "half": (5.2e-3, 19.5e-3),
     "full": (2.6e-3, 9.75e-3),
     "fine": (2.0e-3, 7.5e-3),
+    # at the quarter resolution's h with more neighbours (h = 5 dx): the
+    # particle approximation refined at a fixed continuum
+    "quarter-h5dx": (7.8e-3, 39e-3),
 }
 RESOLUTION_TEXT = {
     "fine": "fine (finer than the paper's: dx = 2.0 mm, h = 7.5 mm)",
     "full": "full (the paper's: dx = 2.6 mm, h = 9.75 mm)",
     "half": "half (dx = 5.2 mm, h = 19.5 mm)",
     "quarter": "quarter (dx = 10.4 mm, h = 39 mm)",
+    "quarter-h5dx": "quarter's h at h = 5 dx (dx = 7.8 mm, h = 39 mm)",
     "scene": "the scene's own (see the command)",
 }
 

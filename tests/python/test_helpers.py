@@ -48,8 +48,9 @@ def test_paper_values():
         assert row["m1"] / m_tot == pytest.approx(ratio, abs=0.01)
         assert row["N_pw"] == n_pw
     assert paper.RESOLUTIONS["full"] == (2.6e-3, 9.75e-3)
-    for dx, h in paper.RESOLUTIONS.values():
-        assert h / dx == pytest.approx(3.75)
+    for name, (dx, h) in paper.RESOLUTIONS.items():
+        assert h / dx == pytest.approx(5.0 if name.endswith("-h5dx") else 3.75), name
+    assert paper.RESOLUTIONS["quarter-h5dx"][1] == paper.RESOLUTIONS["quarter"][1]
 
 
 def test_spearman_and_energies():
