@@ -22,7 +22,8 @@ BINDIR   ?= bin
 CXXFLAGS += $(ARCH) -fno-math-errno
 # GCC on x86 turns the pair loop's loads through 64-bit indices into hardware
 # gathers, which are slower than its scalar loads on the processors measured
-# (docs/performance.md); the flag is passed only where the compiler has it.
+# (docs/performance-log.md, "64-bit neighbour indices"); the flag is passed
+# only where the compiler has it.
 NO_GATHER := $(shell $(CXX) -mtune-ctrl=^use_gather -x c++ -fsyntax-only /dev/null >/dev/null 2>&1 && echo '-mtune-ctrl=^use_gather')
 CXXFLAGS += $(NO_GATHER)
 CXXFLAGS += -std=c++17 -fopenmp -Wall -Wextra -Wpedantic -Wshadow $(WERROR)
