@@ -16,7 +16,7 @@ namespace {
 
 // Peak memory of mkgrid a particle: the particle arrays (140 bytes) with
 // their growth and the flat copies written to the file. collide needs about
-// 640 bytes a particle (docs/performance.md, "Peak memory").
+// 640 bytes a particle (docs/performance-log.md, "Peak memory at 290,000 and 2.3 million particles").
 constexpr double kMkgridBytes = 400, kCollideBytes = 640;
 // Indices of the neighbour search are 32-bit (cell_grid.hpp).
 constexpr double kMaxParticles = 4.0e9;

@@ -10,7 +10,7 @@
 // exactly as the sums see the positions, for the few candidates whose single
 // precision r^2 lies within a band around h^2 wider than its rounding error:
 // the selection is the double-precision one, candidate for candidate
-// (docs/performance.md).
+// (docs/performance-log.md, "The rounds of the step").
 #pragma once
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -30,7 +30,7 @@ namespace dustsph {
 // compiler's loops take them 64-bit, as wide as the doubles they fetch: the
 // eight lanes then take one 512-bit register a value (with 32-bit indices
 // GCC splits each value over two 256-bit registers and spills its sums;
-// docs/performance.md). The hand-written pair loop, which reads them one by
+// docs/performance-log.md, "The rounds of the step"). The hand-written pair loop, which reads them one by
 // one, takes them 32-bit, as the selection makes them.
 template <class Index>
 struct NeighbourList {

@@ -10,7 +10,7 @@
 //
 // Why by hand: the compiler's loop fetches each of sixteen values of each
 // neighbour with a scalar load and an insert, more than half of its
-// instructions (docs/performance.md). Here the neighbours come eight at a
+// instructions (docs/performance-log.md, "The rounds of the step"). Here the neighbours come eight at a
 // time as records (neighbour_records.hpp): sixteen aligned 512-bit loads and
 // two 8 x 8 transposes give the sixteen values of eight neighbours.
 //

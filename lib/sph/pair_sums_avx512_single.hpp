@@ -5,7 +5,7 @@
 // template for both gave the double loop's bits but a 1.8 % slower step (its
 // constants held as vectors, seven more register moves), and one that
 // broadcast scalars where they are used changed the double loop's
-// contractions, and so its bits (docs/performance.md). A change to one
+// contractions, and so its bits (docs/performance-log.md, "The pair loop in single precision"). A change to one
 // loop's formulas is a change to both.
 //
 // What is single and what is not (docs/performance.md, "The pair loop in
