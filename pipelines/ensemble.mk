@@ -58,8 +58,8 @@ ens_v_half_s0.05_nsconsistent_rch := 15 17 19 21
 ENS_CONVERGENCE := quarter_s0_default quarter_s0_noswitch quarter-h5dx_s0_default quarter-h5dx_s0_noswitch
 ens_v_quarter_s0_default       := 14 15 16 17
 ens_v_quarter_s0_noswitch      := 19 20 21 22
-ens_v_quarter-h5dx_s0_default  := 13 15 17 19
-ens_v_quarter-h5dx_s0_noswitch := 17 19 21 23
+ens_v_quarter-h5dx_s0_default  := 13 14 15 16 17 19
+ens_v_quarter-h5dx_s0_noswitch := 17 19 20 21 23
 
 # ens_row_words(name): res, sig, var and rch of a row's folder name.
 ens_row_words = $(eval parts := $(subst _, ,$(1)))$(eval res := $(word 1,$(parts)))$(eval \
@@ -86,3 +86,12 @@ ensemble: $(ENS_ROWS:%=$(DOCS)/outcome/ensemble/%_runs.csv)
 	$(th_report)
 ensemble-report:
 	$(call ens_report,$(wildcard $(DOCS)/outcome/ensemble/*_runs.csv))
+
+# Is the threshold converged? (docs/outcome/convergence.md): the homogeneous
+# ensembles' v50 against h (h proportional to dx) and against dx at fixed h,
+# with the bisection's brackets where a resolution has no ensemble.
+.PHONY: convergence-report
+convergence-report:
+	$(PY) $(ROOT)/pipelines/ensemble/convergence-report.py --fits $(DOCS)/outcome/ensemble.csv \
+	  --candidates $(DOCS)/outcome/threshold_candidates.csv --out $(DOCS)/outcome/convergence.md \
+	  --figure $(DOCS)/figures/convergence.png --notes convergence_notes.md
