@@ -37,7 +37,7 @@ TEST_SRC := $(wildcard tests/unit/*.cpp)
 TEST_OBJ := $(TEST_SRC:tests/unit/%.cpp=$(BUILD)/tests/%.o)
 LIBA     := $(BUILD)/libdustsph.a
 
-.PHONY: all deps test unit pytest bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report
+.PHONY: all deps test unit pytest bats demo clean validate bench paper accuracy initial stability  threshold dissipation energy energy-report ensemble ensemble-report convergence-report
 all: $(TOOLS)
 
 deps:
@@ -94,7 +94,7 @@ demo: deps
 	@$(MAKE) --no-print-directory all
 	pipelines/demo.sh
 
-validate bench paper accuracy initial outcome threshold stability dissipation energy energy-report: deps
+validate bench paper accuracy initial outcome threshold stability dissipation energy energy-report ensemble ensemble-report convergence-report: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory -C pipelines $@
 

@@ -49,9 +49,9 @@ ens_v_half_s0.05_default_rch  := 13 15 17 19
 ens_v_half_s0_noswitch        := 20 21 22 23
 ens_v_half_s0.05_noswitch_rch := 15 17 19 21
 ens_v_half_s0_symmetric       := 11 13 15 17
-ens_v_half_s0_nsconsistent    := 18 20 22 24
+ens_v_half_s0_nsconsistent    := 18 20 21 22 24
 ens_v_half_s0.05_symmetric_rch    := 13 15 17 19
-ens_v_half_s0.05_nsconsistent_rch := 15 17 19 21
+ens_v_half_s0.05_nsconsistent_rch := 15 17 19 20 21
 # The threshold against resolution (docs/outcome/threshold.md): h
 # proportional to dx (quarter against half), and at the quarter's h with
 # more neighbours (quarter-h5dx: dx 7.8 mm, h = 5 dx), homogeneous.
