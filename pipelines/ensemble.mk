@@ -37,13 +37,16 @@ ens_t_end_full    := 0.3
 th_set_nsconsistent := $(TH_NOSWITCH) $(th_set_consistent)
 th_set_symmetric    := --set sph.momentum=symmetric
 th_set_nssymmetric  := $(TH_NOSWITCH) $(th_set_symmetric)
+# The pair loop in single precision (sph.pair_precision = single), judged by
+# its outcome distribution against the default's (docs/performance.md).
+th_set_single       := --set sph.pair_precision=single
 # The rows and their speeds [m/s], placed by the bisections' brackets
 # (threshold_candidates.csv) and widened where the clumps are new.
 # The clump effect at half resolution with resolved clumps (R_c = h), the
 # default against the viscosity everywhere, and the two controls.
 ENS_ROWS ?= half_s0_default half_s0.05_default_rch half_s0_noswitch half_s0.05_noswitch_rch \
             half_s0_symmetric half_s0_nsconsistent half_s0.05_symmetric_rch half_s0.05_nsconsistent_rch \
-            $(ENS_CONVERGENCE)
+            half_s0_single $(ENS_CONVERGENCE)
 ens_v_half_s0_default         := 12 13 14 15
 ens_v_half_s0.05_default_rch  := 13 15 17 19
 ens_v_half_s0_noswitch        := 20 21 22 23
@@ -52,6 +55,7 @@ ens_v_half_s0_symmetric       := 11 13 15 17
 ens_v_half_s0_nsconsistent    := 18 20 21 22 24
 ens_v_half_s0.05_symmetric_rch    := 13 15 17 19
 ens_v_half_s0.05_nsconsistent_rch := 15 17 19 20 21
+ens_v_half_s0_single          := 12 13 14 15
 # The threshold against resolution (docs/outcome/threshold.md): h
 # proportional to dx (quarter against half), and at the quarter's h with
 # more neighbours (quarter-h5dx: dx 7.8 mm, h = 5 dx), homogeneous.
