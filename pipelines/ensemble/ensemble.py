@@ -45,7 +45,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import dustsph  # noqa: E402
-from dustsph import ensemble  # noqa: E402
+from dustsph import ensemble, stages  # noqa: E402
 from dustsph.paper import RESOLUTIONS as RES  # noqa: E402  (lattice spacing dx, smoothing length h [m])
 from dustsph.tables import read_csv, write_csv  # noqa: E402
 
@@ -97,16 +97,6 @@ def census_measures(final, t_end, window):
     return t_break, change
 
 
-def above_phi_max(final):
-    """The mass fraction of the particles at or above phi_max at the end, where
-    the compressive strength is infinite and only the elastic branch resists
-    (docs/model.md Sect. 1), and the largest filling factor."""
-    p = dustsph.read_particles(final, ("mass", "density"))
-    phi = dustsph.filling_factor(p)
-    phi_max = float(dustsph.scene_value(p.parameters, "material.phi_max", 0.58))
-    return p["mass"][phi >= phi_max].sum() / p["mass"].sum(), phi.max()
-
-
 def run(args, v, r):
     """Realisation r at speed v; returns its row (cached in its row.csv)."""
     d = run_dir(args, v, r)
@@ -126,15 +116,11 @@ def run(args, v, r):
                         "--set", "run.stop_when_settled=true", "--set", "run.settle_after=%g" % args.t_end],
                        check=True, stderr=log, env=env)
     wall = time.time() - t0
-    frag, pop = os.path.join(d, "fof.h5"), os.path.join(d, "pop.h5")
-    subprocess.run([b("fof"), "--quiet", "--force", final, "-o", frag], check=True)
-    subprocess.run([b("fourpop"), "--quiet", "--force", frag, "-o", pop], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    a = dustsph.read_attrs(pop)
+    a = stages.populations(args.bin, final, d)  # fof + fourpop, and the filling factors at the end
     m_tot = a["m1"] + a["m2"] + a["m_pw"] + a["m_sr"]
     m1 = a["m1"] / m_tot
     t_break, change = census_measures(final, args.t_end, args.settle_window)
-    f_above, phi_top = above_phi_max(final)
+    f_above, phi_top = a["f_above_phi_max"], a["phi_max"]
     row = {"v0": "%g" % v, "realisation": r, "m1_over_mtot": "%.4f" % m1, "m2_over_mtot": "%.4f" % (a["m2"] / m_tot),
            "N_pw": int(a["N_pw"]), "N_sr": int(a["N_sr"]), "outcome": ensemble.outcome(m1),
            "t_end": "%g" % args.t_end, "t_breakup": "" if np.isnan(t_break) else "%.3f" % t_break,
@@ -142,7 +128,7 @@ def run(args, v, r):
            "wall_s": "%.0f" % wall,
            "threads": env.get("OMP_NUM_THREADS", ""), "collide_version": dustsph.collide_version(
                dustsph.read_provenance(final))}
-    for big in (final, frag):  # keep the small files only
+    for big in (final, os.path.join(d, "final.fof.h5")):  # keep the small files only
         os.remove(big)
     write_csv(row_file, [row], header=RUN_COLUMNS)
     print("%s %s sigma=%g v=%g r=%d: m1/m_tot %s (%s), t_breakup %s (%s s)" % (
